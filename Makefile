@@ -16,7 +16,7 @@ export PROJ_LIB ?= $(PROJ_DATA)
 APT_PACKAGES := qgis python3-qgis qgis-providers python3-numpy python3-scipy \
 	python3-sklearn python3-rasterio python3-matplotlib python3-venv python3-pip \
 	qttools5-dev-tools pyqt5-dev-tools
-PIP_PACKAGES := laspy lazrs pytest pytest-qgis cloth-simulation-filter ruff
+PIP_PACKAGES := laspy lazrs numba pytest pytest-qgis cloth-simulation-filter ruff
 
 .PHONY: setup apt venv stage test demo bench lint package i18n docs-figures clean
 

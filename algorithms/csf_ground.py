@@ -134,6 +134,7 @@ class CsfGroundAlgorithm(GroveAlgorithm):
         )
 
         steps = self.multi_step(3, feedback)
+        feedback.pushDebugInfo("grove.core: " + core.kernel_status())
         feedback.pushInfo(self.tr("Reading {0}").format(inp))
         cloud = core.read_cloud(inp, **self._callbacks(steps))
         if cloud.crs is None:
@@ -177,7 +178,8 @@ def classify_cloud(cloud, algorithm, monitor=None):
     from .. import core
 
     classes = cloud.classification
-    included = ~(np.isin(classes, NOISE_CLASSES) | cloud.withheld)
+    noise = np.isin(np.arange(256), NOISE_CLASSES)      # class code -> is noise (table lookup)
+    included = ~(noise[classes] | cloud.withheld)
     if not included.any():
         raise core.InputError(QCoreApplication.translate(
             "GroveAlgorithm",

@@ -25,6 +25,7 @@ from .occupancy_grid import (
 )
 
 NOISE_CLASSES = (7, 18)
+_NOISE = np.isin(np.arange(256), NOISE_CLASSES)   # class code -> is noise
 
 
 class OrchardMapAlgorithm(GroveAlgorithm):
@@ -191,6 +192,7 @@ class OrchardMapAlgorithm(GroveAlgorithm):
                 self.output_path(parameters, self.OUTPUT_CLOUD, context), [inp])
 
         steps = self.multi_step(4 if cloud_out else 3, feedback)
+        feedback.pushDebugInfo("grove.core: " + core.kernel_status())
         feedback.pushInfo(self.tr("Reading {0}").format(inp))
         cloud = None
         if cloud_out:
@@ -201,7 +203,8 @@ class OrchardMapAlgorithm(GroveAlgorithm):
             xyz, origin, classes, withheld, header = core.read_map_points(
                 inp, progress=steps.setProgress, is_cancelled=steps.isCanceled)
             crs = core.crs_of_header(header)
-        ignore = np.isin(classes, NOISE_CLASSES) | withheld
+        ignore = _NOISE[classes]         # a table lookup: faster than np.isin
+        ignore |= withheld
         del withheld
         if cloud is None:
             del classes

@@ -93,11 +93,43 @@ def run_official(xyz: np.ndarray, res, rigidness, threshold, smoothing, time_ste
     return mask, seconds
 
 
+#: seconds this process spent loading Grove's compiled kernels (numba), once
+LOAD_SECONDS = None
+
+
+def warm_up():
+    """Load Grove's compiled kernels once per process, as ``import CSF`` loads the library.
+
+    Importing numba and loading the cached kernels takes about 0.5 s, once
+    per process; it is timed here and reported apart (``LOAD_SECONDS``).
+    Returns the path Grove's kernels run on.
+    """
+    global LOAD_SECONDS
+    import grove.core as core
+    from grove.core import _jit
+
+    if LOAD_SECONDS is None:
+        t0 = time.perf_counter()
+        if _jit.kernels() is not None:
+            saved, _jit.MIN_WORK = _jit.MIN_WORK, 0
+            try:
+                rng = np.random.default_rng(0)
+                xyz = np.column_stack([rng.random(2000) * 20, rng.random(2000) * 20, rng.random(2000)])
+                core.classify_ground(xyz, core.CSF(cloth_resolution=1.0, iterations=3))
+                core.classify_ground(xyz, core.CSF(cloth_resolution=1.0, iterations=3,
+                                                   slope_smoothing=True))
+            finally:
+                _jit.MIN_WORK = saved
+        LOAD_SECONDS = time.perf_counter() - t0
+    return _jit.status()
+
+
 def run_grove(xyz: np.ndarray, res, rigidness, threshold, smoothing, time_step=0.65,
               iterations=500):
-    """Ground mask from grove.core.classify_ground and the seconds it took."""
+    """Ground mask from grove.core.classify_ground and the seconds it took (kernels loaded)."""
     import grove.core as core
 
+    warm_up()
     p = core.CSF(cloth_resolution=res, rigidness=rigidness, class_threshold=threshold,
                  slope_smoothing=smoothing, time_step=time_step, iterations=iterations)
     t0 = time.perf_counter()
@@ -209,6 +241,8 @@ import numpy as np
 sys.path.insert(0, {here!r})
 import csf_vs_reference as b
 import CSF, grove.core                     # imports first: their memory is not the run's
+if sys.argv[1] == "grove":
+    b.warm_up()                            # numba and the cached kernels, as import CSF
 xyz = np.load(sys.argv[2])
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 res, rig, thr, sm = float(sys.argv[4]), int(sys.argv[5]), float(sys.argv[6]), sys.argv[7] == "1"
@@ -216,7 +250,7 @@ run = b.run_official if sys.argv[1] == "official" else b.run_grove
 mask, seconds = run(xyz, res, rig, thr, sm)
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 np.save(sys.argv[3], mask)
-print(json.dumps(dict(seconds=seconds, peak=peak, base=base)))
+print(json.dumps(dict(seconds=seconds, peak=peak, base=base, load=b.LOAD_SECONDS)))
 """
 
 
@@ -281,15 +315,16 @@ def size_table(sizes, params=(2.0, 2, 0.5, False), folder=None):
 def print_sizes(rows, markdown):
     mib = 1024 ** 2
     if markdown:
-        print("| points | parameters | official s | Grove s | speed-up | official extra MiB "
-              "| Grove extra MiB | agreement % |")
-        print("|---:|---|---:|---:|---:|---:|---:|---:|")
+        print("| points | parameters | official s | Grove s | speed-up | Grove s with kernel load "
+              "| official extra MiB | Grove extra MiB | agreement % |")
+        print("|---:|---|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
         o, g = r["official"], r["grove"]
         res, rig, thr, sm = r["params"]
         label = f"{res} m, rigidness {rig}, thr {thr}{', smoothing' if sm else ''}"
         cells = (f"{r['n']:,}", label, f"{o['seconds']:.2f}", f"{g['seconds']:.2f}",
-                 f"{o['seconds'] / g['seconds']:.1f}x", f"{(o['peak'] - o['base']) / mib:,.0f}",
+                 f"{o['seconds'] / g['seconds']:.1f}x", f"{g['seconds'] + (g.get('load') or 0):.2f}",
+                 f"{(o['peak'] - o['base']) / mib:,.0f}",
                  f"{(g['peak'] - g['base']) / mib:,.0f}", f"{r['agree']:.2f}")
         if markdown:
             print("| " + " | ".join(cells) + " |")

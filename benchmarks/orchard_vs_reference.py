@@ -32,6 +32,7 @@ import argparse
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -195,33 +196,44 @@ def _accuracy(tif, truth):
     return out
 
 
-def bench(millions, with_reference=True, side_visibility=0.3):
+def bench(millions, with_reference=True, side_visibility=0.3, repeat=1):
+    """Grove and the reference on one scene, alternately ``repeat`` times (medians reported)."""
     path, truth = _scene(millions, side_visibility)
     import laspy
     with laspy.open(path) as r:
         npts = r.header.point_count
     row = {"points": npts, "file": path}
     grove_tif = os.path.join(OUT, f"grove_{millions:g}M.tif")
-    wall, rss, out = _run_measured([QGIS_PROCESS, "--json", "run", "grove:orchardmap", "--",
-                                    f"INPUT={path}", f"OUTPUT={grove_tif}"])
-    row["grove"] = {"wall": wall, "rss_gib": rss}
+    ref_tif = os.path.join(OUT, f"reference_{millions:g}M.tif")
+    g_walls, g_rss, r_walls, r_rss, steps = [], [], [], [], None
+    for _rep in range(max(1, repeat)):
+        wall, rss, out = _run_measured([QGIS_PROCESS, "--json", "run", "grove:orchardmap", "--",
+                                        f"INPUT={path}", f"OUTPUT={grove_tif}"])
+        g_walls.append(wall)
+        g_rss.append(rss)
+        print(f"  Grove     {wall:7.1f} s  {rss:5.2f} GiB", flush=True)
+        if with_reference:
+            wall, rss, out = _run_measured([sys.executable, os.path.abspath(__file__), "--reference",
+                                            path, ref_tif])
+            steps = json.loads(out[out.rfind("{"):])
+            r_walls.append(wall)
+            r_rss.append(rss)
+            print(f"  reference {wall:7.1f} s  {rss:5.2f} GiB  steps "
+                  + ", ".join(f"{k} {v:.1f}" for k, v in steps.items()), flush=True)
+    row["grove"] = {"wall": statistics.median(g_walls), "walls": g_walls, "rss_gib": max(g_rss)}
     row["grove"].update(_accuracy(grove_tif, truth))
-    print(f"  Grove     {wall:7.1f} s  {rss:5.2f} GiB  P {row['grove']['precision']:.4f} "
+    print(f"  Grove     median {row['grove']['wall']:.1f} s  P {row['grove']['precision']:.4f} "
           f"R {row['grove']['recall']:.4f} (centre rule {row['grove']['precision_centre']:.4f} / "
           f"{row['grove']['recall_centre']:.4f})", flush=True)
     if with_reference:
-        ref_tif = os.path.join(OUT, f"reference_{millions:g}M.tif")
-        wall, rss, out = _run_measured([sys.executable, os.path.abspath(__file__), "--reference",
-                                        path, ref_tif])
-        steps = json.loads(out[out.rfind("{"):])
-        row["reference"] = {"wall": wall, "rss_gib": rss, "steps": steps}
+        row["reference"] = {"wall": statistics.median(r_walls), "walls": r_walls,
+                            "rss_gib": max(r_rss), "steps": steps}
         row["reference"].update(_accuracy(ref_tif, truth))
-        print(f"  reference {wall:7.1f} s  {rss:5.2f} GiB  P {row['reference']['precision']:.4f} "
+        print(f"  reference median {row['reference']['wall']:.1f} s  P {row['reference']['precision']:.4f} "
               f"R {row['reference']['recall']:.4f} (centre rule {row['reference']['precision_centre']:.4f} / "
-              f"{row['reference']['recall_centre']:.4f})  steps "
-              + ", ".join(f"{k} {v:.1f}" for k, v in steps.items()), flush=True)
+              f"{row['reference']['recall_centre']:.4f})", flush=True)
         row["time_ratio"] = row["grove"]["wall"] / row["reference"]["wall"]
-        print(f"  Grove / reference wall time: {row['time_ratio']:.2f}x", flush=True)
+        print(f"  Grove / reference wall time (medians): {row['time_ratio']:.2f}x", flush=True)
     return row
 
 
@@ -325,6 +337,8 @@ def main(argv=None):
     ap.add_argument("--accuracy", action="store_true",
                     help="accuracy ablation on several generated 36 m orchards instead")
     ap.add_argument("--side-visibility", type=float, default=0.3)
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="runs of each side, alternating; the medians are compared")
     ap.add_argument("--reference", nargs=2, metavar=("IN", "OUT"), help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
     if a.accuracy:
@@ -340,7 +354,7 @@ def main(argv=None):
     sizes = [float(s) for s in a.sizes.split(",") if s]
     for m in sizes:
         print(f"\n== {m:g}M points ==", flush=True)
-        results.append(bench(m, side_visibility=a.side_visibility))
+        results.append(bench(m, side_visibility=a.side_visibility, repeat=a.repeat))
     if a.big:
         print("\n== 100M points (Grove only) ==", flush=True)
         results.append(bench(100, with_reference=False, side_visibility=a.side_visibility))

@@ -12,6 +12,7 @@ scikit-image: import from ``grove.core``, never from ``grove.core._x``.
 
 from ._errors import CancelledError, GroveError, InputError, MemoryBudgetError
 from ._progress import Monitor, as_monitor
+from ._jit import status as kernel_status
 from ._lasio import (
     HEIGHT_DIMENSION,
     PointCloud,

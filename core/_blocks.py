@@ -56,3 +56,54 @@ def bbox(xyz: np.ndarray):
     step += (-step) % 16
     parts = map_blocks(lambda s: _bbox_block(xyz[s:s + step]), n, step)
     return np.min([p[0] for p in parts], axis=0), np.max([p[1] for p in parts], axis=0)
+
+
+def prefetch(gen, depth: int = 1):
+    """Iterate ``gen`` on a background thread, up to ``depth`` items ahead.
+
+    For readers that release the GIL while they decode (laspy's LAZ
+    backends): the next chunk is decoded while the caller works on this
+    one.  Exceptions of ``gen`` are raised in the caller; when the caller
+    stops early (an exception, cancellation), the thread stops and closes
+    ``gen`` before this generator returns.
+    """
+    import queue
+    import threading
+
+    q = queue.Queue(maxsize=depth)
+    stop = threading.Event()
+    end = object()
+
+    def put(item):
+        while not stop.is_set():
+            try:
+                q.put(item, timeout=0.05)
+                return True
+            except queue.Full:
+                pass
+        return False
+
+    def worker():
+        try:
+            for item in gen:
+                if not put((True, item)):
+                    return
+            put((True, end))
+        except BaseException as exc:  # handed to the caller
+            put((False, exc))
+        finally:
+            gen.close()
+
+    thread = threading.Thread(target=worker, name="grove-prefetch", daemon=True)
+    thread.start()
+    try:
+        while True:
+            ok, item = q.get()
+            if not ok:
+                raise item
+            if item is end:
+                return
+            yield item
+    finally:
+        stop.set()
+        thread.join()

@@ -60,6 +60,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._blocks import threads
+from ._jit import kernels
+
 #: stages between two iterations of the same particle (see module notes)
 LAG = 21
 #: largest ``di + 4 dj`` over a particle's neighbours
@@ -67,6 +70,10 @@ REACH = 10
 #: bytes per particle: position, old position, terrain (float64), state,
 #: coefficients (2 x 16 float64 + 2 float64), indices, a few checkpoints
 BYTES_PER_PARTICLE = 8 * 3 + 1 + 1 + 16 + 256 + 16 + 5 * 17
+
+#: the compiled simulation splits the rows between two threads from this size on
+MIN_SPLIT_ROWS = 24
+MIN_SPLIT_PARTICLES = 20_000
 
 _DAMPING = 0.01
 _EARLY_STOP = 0.005
@@ -109,6 +116,12 @@ class SequentialCloth:
         self.hv = np.full(size, -np.inf)
         self.hv[self.real] = hv.ravel()
         self.off = np.array([di + dj * wp for di, dj in neighbours], dtype=np.int64)[:, None]
+        self._ij = (ii, jj)
+
+    def _stages(self):
+        """The stage layout of the vectorised pipeline (not needed by the compiled kernel)."""
+        ii, jj = self._ij
+        size = self.hv.size
         # cells sorted by (u mod LAG, u); each stage works on a contiguous run
         u = ii + 4 * jj
         self.umax = int(u.max()) if u.size else 0
@@ -179,7 +192,12 @@ class SequentialCloth:
         if n_iter <= 0:
             return self._result(pos, state, iterations)
         self.pos, self.old, self.state = pos, old, state
-        last = self._pipeline(n_iter, mon)
+        kern = kernels(n_iter * (self.nx * self.ny + 2000))   # numpy pays ~1 ms per iteration
+        if kern is not None:
+            last = self._compiled(kern, n_iter, mon)
+        else:
+            self._stages()
+            last = self._pipeline(n_iter, mon)
         return self._result(self.pos, self.state, t0 + 1 + last)
 
     def _uniform(self, p, n_run):
@@ -189,6 +207,99 @@ class SequentialCloth:
         heights = pos[self.real].reshape(self.ny, self.nx)
         free = (state[self.real] == _FREE).reshape(self.ny, self.nx)
         return heights, free, n_run
+
+    def _compiled(self, kern, n_iter, mon):
+        """Iterations 0 .. n_iter-1 as the library runs them, by the compiled kernel."""
+        ny, nx, wp = self.ny, self.nx, self.wp
+        rowfree = np.count_nonzero(self.state.reshape(ny + 4, wp)[2:ny + 2] == _FREE,
+                                   axis=1).astype(np.int64)
+        off = np.ascontiguousarray(self.off[:, 0])
+        if threads() > 1 and ny >= MIN_SPLIT_ROWS and nx * ny >= MIN_SPLIT_PARTICLES:
+            return self._two_threads(kern, n_iter, mon, rowfree, off)
+        # about 2M particle updates per call between two cancellation checks
+        per_call = max(1, min(n_iter, 2_000_000 // max(nx * ny, 1)))
+        done = 0
+        while done < n_iter:
+            if mon is not None:
+                mon.step(done / n_iter)
+            k = min(per_call, n_iter - done)
+            ran, status = kern.cloth_iterations(self.pos, self.old, self.state, self.hv, rowfree,
+                                                nx, ny, wp, off, self.acc, self.sgl, self.dbl, k)
+            done += ran
+            if status == 1:
+                return done
+            if status == 2:
+                return n_iter             # as the pipeline: nothing can move any more
+        if mon is not None:
+            mon.check()
+        return n_iter
+
+    def _two_threads(self, kern, n_iter, mon, rowfree, off):
+        """The compiled sweep on two threads, one iteration apart, with the sequential result.
+
+        Thread A owns rows ``[0, h)``, thread B rows ``[h, ny)``.  In phase
+        ``m`` A sweeps rows ``[0, h-4)`` of iteration ``m`` while B sweeps
+        rows ``[h, ny)`` of iteration ``m-1``: a row's update touches the
+        rows two above and below it, so A touches rows ``< h-2`` and B rows
+        ``>= h-2``, and every update keeps its place in the library's order
+        relative to each update it shares a particle with.  Then, on one
+        thread, rows ``[h-4, h)`` of iteration ``m``.  Each particle's
+        collision of iteration ``m-1`` and Verlet step of ``m`` run once
+        every update of ``m-1`` that touches it is done and before any of
+        ``m`` does.  The early stop of iteration ``m-1`` is known at the
+        end of phase ``m``, when A has already started iteration ``m``: the
+        state saved at the start of the phase is restored and iteration
+        ``m-1`` finished alone.
+        """
+        from concurrent.futures import ThreadPoolExecutor
+
+        ny, nx, wp = self.ny, self.nx, self.wp
+        pos, old, state, hv = self.pos, self.old, self.state, self.hv
+        acc, sgl, dbl = self.acc, self.sgl, self.dbl
+        h = (ny + 4) // 2
+
+        def cv(r0, r1, collide, verlet=True):
+            return kern.collide_verlet_rows(pos, old, state, hv, rowfree, r0, r1, nx, wp, acc,
+                                            collide, verlet)
+
+        def sweep(r0, r1):
+            kern.sweep_rows(pos, state, rowfree, r0, r1, nx, ny, wp, off, sgl, dbl)
+
+        def thread_b(m):
+            if m > 0:
+                sweep(h, ny)                              # iteration m - 1
+            return cv(h + 2, ny, m > 0)
+
+        def finish():
+            """The rest of the last iteration: B's rows, then every collision (no Verlet step)."""
+            sweep(h, ny)
+            cv(0, ny, True, verlet=False)
+
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            for m in range(n_iter + 1):
+                if mon is not None:
+                    mon.step(m / (n_iter + 1))
+                if m == n_iter:
+                    finish()
+                    return n_iter
+                saved = (pos.copy(), state.copy(), rowfree.copy()) if m > 0 else None
+                job = pool.submit(thread_b, m)
+                try:
+                    md_a, free_a = cv(0, h - 2, m > 0)
+                    sweep(0, h - 4)
+                finally:
+                    md_b, free_b = job.result()
+                md_s, free_s = cv(h - 2, h + 2, m > 0)
+                if m > 0:
+                    d = max(md_a, md_b, md_s)
+                    if d != 0.0 and d < _EARLY_STOP:
+                        pos[:], state[:], rowfree[:] = saved
+                        finish()
+                        return m
+                    if free_a + free_b + free_s == 0:
+                        return n_iter                     # nothing can move any more
+                sweep(h - 4, h)
+        return n_iter  # pragma: no cover - the loop returns
 
     def _pipeline(self, n_iter, mon):
         """Iterations 0 .. n_iter-1 of the pipeline; returns how many ran."""

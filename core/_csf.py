@@ -92,6 +92,7 @@ import numpy as np
 from ._blocks import bbox
 from ._clothsim import SequentialCloth
 from ._errors import InputError, MemoryBudgetError
+from ._jit import kernels
 from ._progress import as_monitor
 
 __all__ = [
@@ -565,6 +566,13 @@ def _nearest_points(xyz, ox, oy, res, nx, ny, mon, bounds=None):
     else:
         xmax, ymax = float(bounds[1][0]), float(bounds[1][1])
     clip = (int((xmax - ox) / res + 0.5) > nx - 1) or (int((ymax - oy) / res + 0.5) > ny - 1)
+    kern = kernels(len(xyz))
+    if kern is not None and xyz.dtype == np.float64:
+        mon.check()
+        best_i = kern.nearest_points(xyz, float(ox), float(oy), float(res), int(nx), int(ny),
+                                     bool(clip), _threads())
+        mon.step(1.0)
+        return best_i
 
     def keys(x, y):
         col = ((x - ox) / res + 0.5).astype(np.intp)
@@ -697,6 +705,12 @@ def _bfs_fill(hv, valid, nearest_flat, jj, ii, visited, nx, ny):
     ghost = np.ones((ny + 4, w), dtype=bool)
     ghost[2:-2, 2:-2] = False
     ghost = ghost.ravel()
+    kern = kernels(5000 * len(jj))       # about 5 ms of numpy per searched node
+    if kern is not None:
+        kern.bfs_fill(hv, val, near, vis, ghost, offsets, np.ascontiguousarray(jj, dtype=np.int64),
+                      np.ascontiguousarray(ii, dtype=np.int64), int(nx), int(ny), _NO_HEIGHT)
+        visited[...] = vis.reshape(ny + 4, w)[2:-2, 2:-2]
+        return
     for j, i in zip(jj.tolist(), ii.tolist()):
         p = (j + 2) * w + i + 2
         init = p + offsets
@@ -864,18 +878,30 @@ def _interpolate(coef, kk, sx, sy):
     return f
 
 
-def _classify(xyz, inv, ox, oy, res, thr, mon):
+def _classify(xyz, inv, ox, oy, res, thr, mon, dtype=np.float64):
     """Ground mask and height above the cloth of every point.
 
     ``inv`` is the inverted cloth (the library's heights): a point's height
     above the cloth is ``z - (-f) = f + z`` with ``f`` the interpolated
-    inverted cloth (the library's ``fxy - pc.y``).
+    inverted cloth (the library's ``fxy - pc.y``).  The heights are
+    computed in float64 and stored as ``dtype``; the ground test uses the
+    float64 value.
     """
     n = len(xyz)
     ny, nx = inv.shape
     coef = _cell_coefficients(np.ascontiguousarray(inv, dtype=np.float64))
-    height = np.empty(n)
+    height = np.empty(n, dtype=dtype)
     ground = np.empty(n, dtype=bool)
+    kern = kernels(n)
+    if kern is not None and xyz.dtype == np.float64:
+        a, b, c, d = coef
+        step = 1 << 22                  # a cancellation check every 4M points
+        for s in range(0, n, step):
+            mon.step(s / max(n, 1))
+            kern.classify_points(xyz, s, min(n, s + step), a, b, c, d, float(ox), float(oy),
+                                 float(res), int(nx), float(thr), ground, height)
+        mon.report(1.0)
+        return ground, height
 
     def work(part, w):
         for s, e in w.chunks(*part):
@@ -890,8 +916,9 @@ def _classify(xyz, inv, ox, oy, res, thr, mon):
             kk = r0 * nx
             kk += c0
             f = _interpolate(coef, kk, sx, sy)
-            np.add(f, xyz[s:e, 2], out=height[s:e])
-            np.abs(height[s:e], out=f)
+            f += xyz[s:e, 2]
+            height[s:e] = f
+            np.abs(f, out=f)
             np.less(f, thr, out=ground[s:e])
 
     _parallel(work, _split(n, _threads()), mon)

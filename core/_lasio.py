@@ -23,6 +23,7 @@ import numpy as np
 
 from ._blocks import map_blocks
 from ._errors import InputError
+from ._jit import kernels
 from ._progress import as_monitor
 
 #: The extra dimension in which Grove stores the signed height above ground.
@@ -256,6 +257,10 @@ class PointCloud:
         arr = pts.array
         scales = [float(v) for v in hdr.scales]
         adds = [float(hdr.offsets[i] - shift[i]) for i in range(3)]
+        kern = kernels(n)
+        if kern is not None:
+            kern.scale_coordinates(arr["X"], arr["Y"], arr["Z"], *scales, *adds, out)
+            return out
 
         def work(s):
             e = min(s + _BLOCK, n)

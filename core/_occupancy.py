@@ -73,8 +73,9 @@ from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
-from ._blocks import bbox, map_blocks, threads
+from ._blocks import bbox, map_blocks, prefetch, threads
 from ._errors import InputError
+from ._jit import kernels
 from ._lasio import (
     atomic_output,
     check_output_folder,
@@ -463,6 +464,12 @@ class OccupancyCounter:
     def add_cells(self, flat: np.ndarray, inside: np.ndarray, off_ground: np.ndarray) -> None:
         """Add points given by their :meth:`cell_index` (flat index and inside mask)."""
         off_ground = np.asarray(off_ground, dtype=bool)
+        kern = kernels(flat.size)
+        if kern is not None:
+            outside = kern.count_cells(flat, np.asarray(inside, dtype=bool), off_ground, self._n, self._k)
+            self.outside += int(outside)
+            self.points += int(flat.size - outside)
+            return
         if not inside.all():
             self.outside += int(inside.size - np.count_nonzero(inside))
             flat = flat[inside]
@@ -937,6 +944,20 @@ def occupancy_best_threshold(values: np.ndarray, truth: np.ndarray,
 # The orchard-map chain (two-pass CSF -> height filter -> occupancy), in memory
 # ---------------------------------------------------------------------------
 
+#: the class and withheld bits of the LAS point formats 0-5 (raw_classification) and
+#: 6-10 (classification, classification_flags), as laspy defines them
+_CLASS_0, _WITHHELD_0, _WITHHELD_6 = 0b00011111, 0b10000000, 0b00000100
+
+
+def _class_fields(names):
+    """``(class field, class mask, flag field, withheld mask)`` of a record layout, or None."""
+    if "classification" in names and "classification_flags" in names:
+        return "classification", 0xFF, "classification_flags", _WITHHELD_6
+    if "raw_classification" in names:
+        return "raw_classification", _CLASS_0, "raw_classification", _WITHHELD_0
+    return None
+
+
 def read_map_points(path: str, chunk_size: int = 2_000_000, progress=None, is_cancelled=None):
     """Read only what the orchard map needs from a LAS/LAZ file, chunk by chunk.
 
@@ -962,7 +983,7 @@ def read_map_points(path: str, chunk_size: int = 2_000_000, progress=None, is_ca
     scales = np.asarray(header.scales, dtype=np.float64)
     offsets = np.asarray(header.offsets, dtype=np.float64)
     i = 0
-    for chunk in _coordinate_chunks(path, chunk_size):
+    for chunk in prefetch(_coordinate_chunks(path, chunk_size)):   # decoded while converted
         m = len(chunk)
         if i + m > total:  # header count wrong: grow
             grow = max(i + m, 2 * total)
@@ -971,15 +992,23 @@ def read_map_points(path: str, chunk_size: int = 2_000_000, progress=None, is_ca
             wh = np.resize(wh, grow)
             total = grow
         arr = chunk.array
-        for d, name in enumerate(("X", "Y", "Z")):
-            dst = xyz[i:i + m, d]
-            np.multiply(arr[name], scales[d], out=dst, casting="unsafe")
-            dst += offsets[d] - origin[d]
-        cls[i:i + m] = chunk.classification
-        try:
-            wh[i:i + m] = chunk.withheld
-        except (AttributeError, ValueError):  # pragma: no cover
-            pass
+        kern = kernels(total)
+        fields = _class_fields(arr.dtype.names) if kern is not None else None
+        if fields is not None:      # one compiled pass over the records
+            craw, cmask, fraw, wmask = fields
+            kern.map_chunk(arr["X"], arr["Y"], arr["Z"], arr[craw], cmask, arr[fraw], wmask,
+                           *(float(v) for v in scales), *(float(offsets[d] - origin[d]) for d in range(3)),
+                           xyz[i:i + m], cls[i:i + m], wh[i:i + m])
+        else:
+            for d, name in enumerate(("X", "Y", "Z")):
+                dst = xyz[i:i + m, d]
+                np.multiply(arr[name], scales[d], out=dst, casting="unsafe")
+                dst += offsets[d] - origin[d]
+            cls[i:i + m] = chunk.classification
+            try:
+                wh[i:i + m] = chunk.withheld
+            except (AttributeError, ValueError):  # pragma: no cover
+                pass
         i += m
         mon.step(i / max(int(header.point_count), 1))
     if i != xyz.shape[0]:
@@ -1083,19 +1112,32 @@ def _cloth_pass(xyz: np.ndarray, csf, mon, smoothed: bool = False, bounds=None):
     mon.step(0.14)
     pos, movable, _n = _csf._simulate(hv, -float(mn[2]) + _csf._CLOTH_START, csf, mon.sub(0.14, 0.6))
     if not smoothed:
-        _g, h = _csf._classify(xyz, pos, ox, oy, res, csf.class_threshold, mon.sub(0.6, 1.0))
+        _g, h = _csf._classify(xyz, pos, ox, oy, res, csf.class_threshold, mon.sub(0.6, 1.0),
+                               dtype=np.float32)
         del _g
         mon.report(1.0)
-        return h.astype(np.float32), None, _csf.ClothSurface(x0=ox, y0=oy, resolution=res, heights=-pos), None
+        return h, None, _csf.ClothSurface(x0=ox, y0=oy, resolution=res, heights=-pos), None
     plain_pos = pos.copy()
     plain = _csf.ClothSurface(x0=ox, y0=oy, resolution=res, heights=-plain_pos)
     mon.check()
     _csf._slope_smoothing(pos, movable, hv, visited)
     del hv, visited, movable
-    _g, h = _csf._classify(xyz, pos, ox, oy, res, csf.class_threshold, mon.sub(0.62, 0.95))
+    kern = kernels(len(xyz))
+    if kern is not None and xyz.dtype == np.float64:
+        # both cloths in one compiled pass: the same numbers as the patching below
+        n = len(xyz)
+        h_plain = np.empty(n, dtype=np.float32)
+        h_smooth = np.empty(n, dtype=np.float32)
+        cp = _csf._cell_coefficients(np.ascontiguousarray(plain_pos, dtype=np.float64))
+        cs = _csf._cell_coefficients(np.ascontiguousarray(pos, dtype=np.float64))
+        mon.check()
+        kern.heights_two(xyz, *cp, *cs, float(ox), float(oy), float(res), int(nx), h_plain, h_smooth)
+        smooth = _csf.ClothSurface(x0=ox, y0=oy, resolution=res, heights=-pos)
+        mon.report(1.0)
+        return h_plain, h_smooth, plain, smooth
+    _g, h_smooth = _csf._classify(xyz, pos, ox, oy, res, csf.class_threshold, mon.sub(0.62, 0.95),
+                                  dtype=np.float32)
     del _g
-    h_smooth = h.astype(np.float32)
-    del h
     # the plain cloth differs from the smoothed one only at the smoothed nodes:
     # recompute the heights of the points next to those nodes only
     h_plain = h_smooth.copy()
@@ -1188,6 +1230,11 @@ def _cell_indices(counter: OccupancyCounter, pts: np.ndarray, origin: np.ndarray
     dtype = np.int32 if g.width * g.height < 2 ** 31 - 1 else np.int64
     flat = np.empty(n, dtype=dtype)
     inside = np.empty(n, dtype=bool)
+    kern = kernels(n)
+    if kern is not None and pts.dtype == np.float64:
+        kern.cell_indices(pts, float(origin[0]), float(origin[1]), float(g.xmin), float(g.ymax),
+                          float(g.cell), int(g.width), int(g.height), flat, inside)
+        return flat, inside
 
     def cells(s):
         e = min(s + _CHUNK, n)
@@ -1216,6 +1263,11 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
     -------
     ndarray of bool, shape (N,): True for the ground points to count as off-ground.
     """
+    kern = kernels(flat.size)
+    if kern is not None:
+        out = np.empty(flat.size, dtype=bool)
+        kern.under_obstacles(flat, z, np.asarray(off, dtype=bool), int(cells), float(gap), out)
+        return out
     oi = np.flatnonzero(off)
     top = np.full(cells, -np.inf, dtype=np.float32)
     oc = flat[oi]
@@ -1248,6 +1300,9 @@ def _compact_rows(a: np.ndarray, mask: np.ndarray, block: int = 1 << 20) -> np.n
     Rows are moved block by block in increasing order; the source row of the
     j-th kept row is at index >= j, so no row is overwritten before it is read.
     """
+    kern = kernels(a.shape[0])
+    if kern is not None and a.ndim == 2 and a.shape[1] == 3:
+        return a[:kern.compact_rows(a, np.asarray(mask, dtype=bool))]
     idx = np.flatnonzero(mask)
     for s in range(0, idx.size, block):
         part = idx[s:s + block]
@@ -1550,7 +1605,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     if consume or any_ignored:        # pts is ours to overwrite
         kept_pts = _compact_rows(pts, keep_use)
     else:
-        kept_pts = pts[keep_use]
+        kern = kernels(pts.shape[0])
+        kept_pts = kern.take_rows(pts, keep_use, 2 * _threads()) if kern is not None else pts[keep_use]
     del pts
     if not keep_heights:
         del h_coarse
@@ -1614,7 +1670,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     else:
         counted = keep_use
     ground = np.zeros(n_all, dtype=bool)
-    ground[np.flatnonzero(counted)] = ground_kept
+    ground[counted] = ground_kept
     kept = counted
     height = np.empty(0, dtype=np.float32)
     if keep_heights:

@@ -217,8 +217,13 @@ def test_memory_estimate_and_budget():
         core.estimate_cloth_memory(mn, mx, 0)
 
 
-def test_the_estimate_covers_the_measured_peak():
-    """Peak traced memory of a run (minus the 9 bytes/point outputs) is within the estimate."""
+def test_the_estimate_covers_the_measured_peak(monkeypatch):
+    """Peak traced memory of a run (minus the 9 bytes/point outputs) is within the estimate.
+
+    Measured on the numpy path, the larger one (the compiled kernels keep no
+    stage layout, coefficient tables or checkpoints).
+    """
+    monkeypatch.setenv("GROVE_NO_JIT", "1")
     rng = np.random.default_rng(3)
     n = 20_000
     xyz = np.column_stack([rng.uniform(0, 300, n), rng.uniform(0, 200, n), rng.normal(0, 0.1, n)])
@@ -251,15 +256,16 @@ def test_cancel_during_the_simulation_stops_quickly():
     state = {"calls": 0, "since": None}
 
     def is_cancelled():
-        # start cancelling 30 polls into the simulation (which starts at 17 %)
+        # start cancelling 2 polls into the simulation (which starts at 17 %; the numpy
+        # pipeline polls every few stages, the compiled kernel every ~2M particle updates)
         if progress and progress[-1] > 17.5:
             state["calls"] += 1
-            if state["calls"] >= 30 and state["since"] is None:
+            if state["calls"] >= 2 and state["since"] is None:
                 state["since"] = time.perf_counter()
         return state["since"] is not None
 
     with pytest.raises(core.CancelledError):
-        core.classify_ground(xyz, core.CSF(cloth_resolution=2.0, rigidness=3),
+        core.classify_ground(xyz, core.CSF(cloth_resolution=0.5, rigidness=3),
                              progress=progress.append, is_cancelled=is_cancelled)
     latency = time.perf_counter() - state["since"]
     assert latency < 1.0

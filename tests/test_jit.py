@@ -1,0 +1,198 @@
+"""The compiled kernels (numba) give the numpy code's results to the last bit.
+
+``grove.core._jit.kernels()`` returns the numba kernels when numba can be
+imported and ``GROVE_NO_JIT`` is not set; every stage that has a kernel
+(rasterisation, gap filling, simulation, classification) is run both ways
+here and compared with ``np.array_equal`` (not a tolerance).  The numpy
+path is the one a QGIS without numba runs.
+"""
+
+import os
+
+import numpy as np
+import pytest
+from grove import core
+from grove.core import _clothsim, _csf, _jit
+
+pytest.importorskip("numba", reason="numba is not installed: only the numpy path exists")
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data", "isprs")
+
+
+def _both(monkeypatch, func):
+    """``(numpy result, compiled result)`` of ``func()`` (kernels for any size of work)."""
+    monkeypatch.setattr(_jit, "MIN_WORK", 0)
+    monkeypatch.setenv("GROVE_NO_JIT", "1")
+    assert _jit.kernels() is None
+    plain = func()
+    monkeypatch.delenv("GROVE_NO_JIT")
+    assert _jit.kernels() is not None
+    return plain, func()
+
+
+def test_small_jobs_stay_on_numpy_unless_the_kernels_are_loaded(monkeypatch):
+    monkeypatch.setitem(_jit._STATE, "mod", None)
+    monkeypatch.setattr(_jit, "MIN_WORK", 1000)
+    assert _jit.kernels(999) is None
+    assert _jit.kernels(1000) is not None
+    assert _jit.kernels(1) is not None          # loaded now: no reason to avoid them
+
+
+def test_status_names_the_path(monkeypatch):
+    _jit.kernels()
+    assert _jit.status().startswith("numba ") and "compiled kernels" in _jit.status()
+    assert core.kernel_status() == _jit.status()
+    monkeypatch.setenv("GROVE_NO_JIT", "1")
+    assert "GROVE_NO_JIT" in _jit.status()
+    assert _jit.kernels() is None
+
+
+@pytest.mark.parametrize("rigidness", [1, 2, 3])
+@pytest.mark.parametrize("two_threads", [False, True])
+def test_simulation_is_bitwise_the_pipelines(monkeypatch, rigidness, two_threads):
+    """Random terrains with walls (hanging cloth) and flat parts (early stop).
+
+    With ``two_threads`` every grid is split between two threads (one
+    iteration apart, with a roll-back at the early stop).
+    """
+    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0 if two_threads else 10 ** 12)
+    monkeypatch.setattr(_clothsim, "threads", lambda: 2)
+    rng = np.random.default_rng(rigidness + 10 * two_threads)
+    lo = _clothsim.MIN_SPLIT_ROWS if two_threads else 3
+    for _trial in range(12):
+        ny, nx = int(rng.integers(lo, lo + 60)), int(rng.integers(3, 60))
+        hv = rng.normal(0, 1, (ny, nx)).cumsum(0) * 0.3 + (rng.random((ny, nx)) < 0.2) * 5
+        args = (hv, float(hv.max()) + 0.05, _csf._NEIGHBOURS, (-0.2 * 0.65 ** 2) * 0.65 ** 2,
+                _csf._SINGLE_MOVE[rigidness], _csf._DOUBLE_MOVE[rigidness])
+        for iterations in (300, 15):      # early stop (30-90 iterations); the iteration limit
+            a, b = _both(monkeypatch, lambda: _clothsim.SequentialCloth(*args).simulate(iterations))
+            assert a[2] == b[2]
+            assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+def _sample(name):
+    path = os.path.join(DATA, f"{name}-utm.laz")
+    if not os.path.exists(path):
+        pytest.skip(f"{path} is missing")
+    return core.read_cloud(path).xyz()
+
+
+@pytest.mark.parametrize("name,params", [
+    ("samp21", core.CSF(cloth_resolution=2.0, rigidness=2)),
+    ("samp41", core.CSF(cloth_resolution=1.0, rigidness=1, slope_smoothing=True)),
+    ("samp11", core.CSF(cloth_resolution=1.0, rigidness=3)),
+])
+def test_classify_ground_is_bitwise_the_numpy_one(monkeypatch, name, params):
+    xyz = _sample(name)
+    a, b = _both(monkeypatch, lambda: core.classify_ground(xyz, params))
+    assert a.iterations_run == b.iterations_run
+    assert np.array_equal(a.ground, b.ground)
+    assert np.array_equal(a.height, b.height)
+    assert np.array_equal(a.cloth.heights, b.cloth.heights)
+
+
+def test_gap_filling_is_bitwise_the_numpy_one(monkeypatch):
+    """Empty rows and columns send nodes to the breadth-first search (samp41 at 0.5 m)."""
+    xyz = _sample("samp41")
+    res = 0.5
+    mn, mx = _csf._bounds(xyz)
+    ox, oy, nx, ny = _csf._cloth_geometry(mn, mx, res)
+    best = _csf._nearest_points(xyz, ox, oy, res, nx, ny, core.as_monitor(), bounds=(mn, mx))
+    near = np.full(nx * ny, np.nan)
+    near[best >= 0] = -xyz[best[best >= 0], 2]
+    near = near.reshape(ny, nx)
+    a, b = _both(monkeypatch, lambda: _csf._fill_heights(near, nx, ny))
+    assert a[1].sum() > 50          # the search ran and left its stale marks
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+def test_orchard_is_bitwise_and_ties_go_to_the_first_point(monkeypatch):
+    scene = core.make_orchard(core.OrchardScene(size_x=20, size_y=16, density=400), seed=4)
+    xyz = np.concatenate([scene.xyz, scene.xyz[:5000]])     # exact duplicates: ties
+    xyz[-5000:, 2] += 0.01
+    params = core.CSF(cloth_resolution=0.5, rigidness=2, class_threshold=0.2)
+    a, b = _both(monkeypatch, lambda: core.classify_ground(xyz, params))
+    assert np.array_equal(a.height, b.height) and np.array_equal(a.ground, b.ground)
+    res = params.cloth_resolution
+    mn, mx = _csf._bounds(xyz)
+    ox, oy, nx, ny = _csf._cloth_geometry(mn, mx, res)
+    na, nb = _both(monkeypatch, lambda: _csf._nearest_points(
+        xyz, ox, oy, res, nx, ny, core.as_monitor(), bounds=(mn, mx)))
+    assert np.array_equal(na, nb)
+    assert (nb[nb >= 0] < len(scene.xyz)).all()    # a duplicate never beats its original
+
+
+def test_compiled_simulation_reports_progress_and_stops_when_cancelled():
+    rng = np.random.default_rng(0)
+    n = 40000
+    xyz = np.column_stack([rng.random(n) * 200, rng.random(n) * 200, rng.normal(0, 0.1, n)])
+    roof = (np.abs(xyz[:, 0] - 100) < 30) & (np.abs(xyz[:, 1] - 100) < 30)
+    xyz[roof, 2] += 20                  # a building: the cloth hangs for 125 iterations
+    params = core.CSF(cloth_resolution=0.5, rigidness=3)
+    seen = []
+    core.classify_ground(xyz, params, progress=seen.append)
+    assert _jit._STATE.get("mod") is not None        # 160k particles: the compiled kernel ran
+    sim = [p for p in seen if 17 < p < 85]
+    assert len(sim) >= 10 and sim == sorted(sim)      # steps of a few iterations, in order
+    seen.clear()
+    with pytest.raises(core.CancelledError):
+        core.classify_ground(xyz, params, progress=seen.append,
+                             is_cancelled=lambda: bool(seen) and seen[-1] > 20)
+    assert max(seen) < 25                             # stopped within a few iterations
+
+
+@pytest.mark.parametrize("ignored", [False, True])
+def test_orchard_map_is_bitwise_the_numpy_one(monkeypatch, ignored):
+    """Counts, masks and heights of the whole orchard-map chain, both ways."""
+    scene = core.make_orchard(core.OrchardScene(size_x=24, size_y=20, density=1500), seed=6)
+    origin = scene.xyz.min(axis=0)
+    xyz = scene.xyz - origin
+    ignore = None
+    if ignored:                          # noise points: the compaction-in-place path
+        ignore = np.zeros(len(xyz), dtype=bool)
+        ignore[::97] = True
+
+    def run():
+        return core.orchard_map(xyz.copy(), origin, core.OrchardMapParams(), ignore=ignore,
+                                keep_heights=True)
+
+    a, b = _both(monkeypatch, run)
+    assert a.map.outside == b.map.outside
+    assert int(a.map.n.sum()) == int(a.counted.sum()) > 0.9 * len(xyz) * (0.98 if ignored else 1.0)
+    assert np.array_equal(a.map.n, b.map.n) and np.array_equal(a.map.k, b.map.k)
+    assert a.map.k.sum() > 0.1 * a.map.n.sum()       # a real orchard: many obstacle points
+    for name in ("kept", "ground", "counted", "height"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert (a.below, a.above) == (b.below, b.above)
+    assert a.map.prior == b.map.prior
+
+
+def test_coordinates_are_bitwise_the_numpy_ones(monkeypatch):
+    path = os.path.join(DATA, "samp11-utm.laz")
+    if not os.path.exists(path):
+        pytest.skip(f"{path} is missing")
+    pc = core.read_cloud(path)
+    for local in (True, False):
+        a, b = _both(monkeypatch, lambda: pc.xyz(local=local))
+        assert a.dtype == b.dtype == np.float64 and np.array_equal(a, b)
+
+
+@pytest.mark.parametrize("version,point_format,ext", [("1.2", 3, ".las"), ("1.4", 7, ".laz"),
+                                                      ("1.4", 6, ".las")])
+def test_map_points_reading_is_the_numpy_one(monkeypatch, tmp_path, version, point_format, ext):
+    """Coordinates, classes and withheld flags of every point format family (random bits)."""
+    from lasfactory import make_las, terrain_cloud, write
+
+    xyz, _ground = terrain_cloud(n=30000)
+    las = make_las(xyz, version=version, point_format=point_format, extra=False, evlr=False)
+    rng = np.random.default_rng(point_format)
+    las.withheld = rng.random(len(xyz)) < 0.1
+    las.classification = rng.integers(0, 32 if point_format < 6 else 256, len(xyz), dtype=np.uint8)
+    las.synthetic = rng.random(len(xyz)) < 0.5      # neighbouring bits must not leak in
+    path = str(tmp_path / f"cloud{ext}")
+    write(las, path)
+    a, b = _both(monkeypatch, lambda: core.read_map_points(path, chunk_size=7000))
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    assert np.array_equal(a[2], b[2]) and np.array_equal(a[3], b[3])
+    assert np.array_equal(b[2], np.asarray(las.classification)) and b[3].any() and not b[3].all()
+    assert np.array_equal(b[3], np.asarray(las.withheld, dtype=bool))
