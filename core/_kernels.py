@@ -48,78 +48,11 @@ def cloth_iterations(pos, old, state, hv, rowfree, nx, ny, wp, off, acc, sgl, db
         move was below 0.005 m, not zero) after the last one; 2: no free
         particle is left (later iterations change nothing).
     """
-    # coefficients by (centre state, neighbour state): ``v += t * A``, ``p2 -= t * B``
-    # with ``t = p2 - v``; a zero coefficient leaves the value unchanged, as the
-    # library's branches do (0 ghost, 1 pinned, 2 free)
-    ta = np.zeros((3, 3))
-    tb = np.zeros((3, 3))
-    ta[2, 2] = dbl
-    tb[2, 2] = dbl
-    ta[2, 1] = sgl
-    tb[1, 2] = sgl
-    nq = off.shape[0]
-    umax = (nx - 1) + 4 * (ny - 1)
-    active = np.zeros(ny, dtype=np.bool_)
     for t in range(n_iter):
-        # Verlet step of every free particle
-        for j in range(ny):
-            if rowfree[j] == 0:
-                continue
-            base = (j + 2) * wp + 2
-            for k in range(base, base + nx):
-                if state[k] == _FREE:
-                    p = pos[k]
-                    pos[k] = (p + (p - old[k]) * _DAMP) + acc
-                    old[k] = p
-        # rows with a free particle within reach; elsewhere every correction is zero
-        for j in range(ny):
-            near = 0
-            for jj in range(max(0, j - 2), min(ny, j + 3)):
-                near += rowfree[jj]
-            active[j] = near > 0
-        # constraints in the library's raster order, regrouped by stage u = i + 4 j:
-        # updates of one stage touch disjoint particles and every update that does
-        # not commute with another keeps its order (see _clothsim), so the result is
-        # the raster sweep's while consecutive updates are independent
-        for u in range(umax + 1):
-            j_hi = min(ny - 1, u // 4)
-            j_lo = max(0, (u - nx + 4) // 4)
-            for j in range(j_hi, j_lo - 1, -1):
-                i = u - 4 * j
-                if i >= nx or not active[j]:
-                    continue
-                k = (j + 2) * wp + 2 + i
-                s1 = state[k]
-                v = pos[k]
-                for q in range(nq):
-                    k2 = k + off[q]
-                    s2 = state[k2]
-                    p2 = pos[k2]
-                    d = p2 - v
-                    v = v + d * ta[s1, s2]
-                    pos[k2] = p2 - d * tb[s1, s2]
-                pos[k] = v
-        # largest move, then collision with the terrain
-        maxdiff = 0.0
-        free = 0
-        for j in range(ny):
-            if rowfree[j] == 0:
-                continue
-            base = (j + 2) * wp + 2
-            left = 0
-            for k in range(base, base + nx):
-                if state[k] == _FREE:
-                    d = abs(old[k] - pos[k])
-                    if d > maxdiff:
-                        maxdiff = d
-                    h = hv[k]
-                    if pos[k] < h:
-                        pos[k] = pos[k] + (h - pos[k])
-                        state[k] = _PINNED
-                    else:
-                        left += 1
-            rowfree[j] = left
-            free += left
+        collide_verlet_rows(pos, old, state, hv, rowfree, 0, ny, nx, wp, acc, False, True)
+        sweep_rows(pos, state, rowfree, 0, ny, nx, ny, wp, off, sgl, dbl)
+        maxdiff, free = collide_verlet_rows(pos, old, state, hv, rowfree, 0, ny, nx, wp, acc,
+                                            True, False)
         if maxdiff != 0.0 and maxdiff < _EARLY_STOP:
             return t + 1, 1
         if free == 0:
@@ -322,6 +255,13 @@ def under_obstacles(flat, z, off, cells, gap, out):
         out[i] = (not off[i]) and z[i] <= lim
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _copy_row(src, i, dst, j):
+    dst[j, 0] = src[i, 0]
+    dst[j, 1] = src[i, 1]
+    dst[j, 2] = src[i, 2]
+
+
 @nb.njit(cache=True, nogil=True)
 def compact_rows(a, mask):
     """``a[mask]`` moved into the first rows of ``a`` itself; returns the count.
@@ -333,9 +273,7 @@ def compact_rows(a, mask):
     for i in range(a.shape[0]):
         if mask[i]:
             if i != j:
-                a[j, 0] = a[i, 0]
-                a[j, 1] = a[i, 1]
-                a[j, 2] = a[i, 2]
+                _copy_row(a, i, a, j)
             j += 1
     return j
 
@@ -359,9 +297,7 @@ def take_rows(a, mask, parts):
         j = counts[p]
         for i in range(p * step, min(n, (p + 1) * step)):
             if mask[i]:
-                out[j, 0] = a[i, 0]
-                out[j, 1] = a[i, 1]
-                out[j, 2] = a[i, 2]
+                _copy_row(a, i, out, j)
                 j += 1
     return out
 
