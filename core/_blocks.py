@@ -92,7 +92,9 @@ def prefetch(gen, depth: int = 1):
         except BaseException as exc:  # handed to the caller
             put((False, exc))
         finally:
-            gen.close()
+            close = getattr(gen, "close", None)     # generators; plain iterators have none
+            if close is not None:
+                close()
 
     thread = threading.Thread(target=worker, name="grove-prefetch", daemon=True)
     thread.start()

@@ -43,3 +43,7 @@ def test_stopping_early_closes_the_reader():
             break
     assert closed.wait(5)
     assert not any(t.name == "grove-prefetch" for t in threading.enumerate())
+
+
+def test_a_plain_iterator_works_too():
+    assert list(prefetch(iter(range(5)))) == [0, 1, 2, 3, 4]
