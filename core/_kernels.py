@@ -102,28 +102,37 @@ def nearest_points(xyz, ox, oy, res, nx, ny, clip, parts):
     return out
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _cell_of(xyz, i, ox, oy, res, nx):
+    """Cloth cell ``kk`` of point ``i`` and its position ``(sx, sy)`` in the cell (0-1)."""
+    dx = xyz[i, 0] - ox
+    dy = xyz[i, 1] - oy
+    c0 = int(dx / res)
+    r0 = int(dy / res)
+    return r0 * nx + c0, (dx - c0 * res) / res, (dy - r0 * res) / res
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _interpolate(a, b, c, d, kk, sx, sy):
+    """``((d sy + b) sx + c sy) + a`` of cell ``kk``, in the numpy code's order."""
+    f = d[kk] * sy
+    f += b[kk]
+    f *= sx
+    f += c[kk] * sy
+    f += a[kk]
+    return f
+
+
 @nb.njit(cache=True, nogil=True, parallel=True)
 def classify_points(xyz, s0, s1, a, b, c, d, ox, oy, res, nx, thr, ground, height):
     """Height above the cloth and ground flag of points ``s0:s1`` (in place).
 
     ``a, b, c, d`` are the per-node cell coefficients of
-    :func:`grove.core._csf._cell_coefficients`; the interpolation is
-    ``((d sy + b) sx + c sy) + a`` as in the numpy code.
+    :func:`grove.core._csf._cell_coefficients`.
     """
     for i in nb.prange(s0, s1):
-        dx = xyz[i, 0] - ox
-        dy = xyz[i, 1] - oy
-        c0 = int(dx / res)
-        r0 = int(dy / res)
-        sx = (dx - c0 * res) / res
-        sy = (dy - r0 * res) / res
-        kk = r0 * nx + c0
-        f = d[kk] * sy
-        f += b[kk]
-        f *= sx
-        f += c[kk] * sy
-        f += a[kk]
-        h = f + xyz[i, 2]
+        kk, sx, sy = _cell_of(xyz, i, ox, oy, res, nx)
+        h = _interpolate(a, b, c, d, kk, sx, sy) + xyz[i, 2]
         height[i] = h
         ground[i] = abs(h) < thr
 
@@ -160,17 +169,15 @@ def bfs_fill(hv, val, near, vis, ghost, offsets, jj, ii, nx, ny, no_height):
         lo = -1
         hi = -1
         while True:
-            found = -1
-            if lo < 0:
-                for q in range(n_init):
-                    if val[init[q]]:
-                        found = init[q]
-                        break
+            if lo < 0:                     # the level: init first, then marked[lo:hi]
+                src, q0, q1 = init, 0, n_init
             else:
-                for q in range(lo, hi):
-                    if val[marked[q]]:
-                        found = marked[q]
-                        break
+                src, q0, q1 = marked, lo, hi
+            found = -1
+            for q in range(q0, q1):
+                if val[src[q]]:
+                    found = src[q]
+                    break
             if found >= 0:
                 result = near[found]
                 for q in range(n_marked):
@@ -179,22 +186,13 @@ def bfs_fill(hv, val, near, vis, ghost, offsets, jj, ii, nx, ny, no_height):
                     vis[init[q]] = False
                 break
             start = n_marked
-            if lo < 0:
-                for q in range(n_init):
-                    for r in range(offsets.size):
-                        c = init[q] + offsets[r]
-                        if not vis[c]:
-                            vis[c] = True
-                            marked[n_marked] = c
-                            n_marked += 1
-            else:
-                for q in range(lo, hi):
-                    for r in range(offsets.size):
-                        c = marked[q] + offsets[r]
-                        if not vis[c]:
-                            vis[c] = True
-                            marked[n_marked] = c
-                            n_marked += 1
+            for q in range(q0, q1):
+                for r in range(offsets.size):
+                    c = src[q] + offsets[r]
+                    if not vis[c]:
+                        vis[c] = True
+                        marked[n_marked] = c
+                        n_marked += 1
             if n_marked == start:
                 break
             lo = start
@@ -400,23 +398,7 @@ def map_chunk(X, Y, Z, craw, cmask, fraw, wmask, sx, sy, sz, ax, ay, az, xyz, cl
 def heights_two(xyz, a1, b1, c1, d1, a2, b2, c2, d2, ox, oy, res, nx, h1, h2):
     """Heights above two cloths of the same grid in one pass (as :func:`classify_points`)."""
     for i in nb.prange(xyz.shape[0]):
-        dx = xyz[i, 0] - ox
-        dy = xyz[i, 1] - oy
-        c0 = int(dx / res)
-        r0 = int(dy / res)
-        sx = (dx - c0 * res) / res
-        sy = (dy - r0 * res) / res
-        kk = r0 * nx + c0
+        kk, sx, sy = _cell_of(xyz, i, ox, oy, res, nx)
         z = xyz[i, 2]
-        f = d1[kk] * sy
-        f += b1[kk]
-        f *= sx
-        f += c1[kk] * sy
-        f += a1[kk]
-        h1[i] = f + z
-        f = d2[kk] * sy
-        f += b2[kk]
-        f *= sx
-        f += c2[kk] * sy
-        f += a2[kk]
-        h2[i] = f + z
+        h1[i] = _interpolate(a1, b1, c1, d1, kk, sx, sy) + z
+        h2[i] = _interpolate(a2, b2, c2, d2, kk, sx, sy) + z
