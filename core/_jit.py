@@ -38,8 +38,18 @@ def kernels(work=None):
     if (work is not None and work < MIN_WORK) or _STATE.get("why"):
         return None
     try:
+        import numba
+
+        # Grove calls parallel kernels from several threads at once (QGIS runs
+        # algorithms in background tasks; the orchard map overlaps two stages),
+        # which numba's fallback "workqueue" layer does not allow: ask for a
+        # thread-safe layer (tbb or OpenMP) and use numpy where there is none
+        if numba.config.THREADING_LAYER == "default":
+            numba.config.THREADING_LAYER = "threadsafe"
         from . import _kernels
-    except Exception as exc:  # ImportError, or a numba/llvmlite that fails to load
+
+        _kernels.check_threads()
+    except Exception as exc:  # ImportError, a numba/llvmlite that fails to load, no layer
         _STATE["why"] = f"{type(exc).__name__}: {exc}"
         return None
     _STATE["mod"] = _kernels

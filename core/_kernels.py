@@ -15,6 +15,21 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+
+@nb.njit(cache=True, parallel=True)
+def _sum(a):
+    s = 0.0
+    for i in nb.prange(a.shape[0]):
+        s += a[i]
+    return s
+
+
+def check_threads():
+    """Run a tiny parallel kernel: raises when numba has no usable threading layer."""
+    if _sum(np.ones(64)) != 64.0:  # pragma: no cover - a broken numba
+        raise RuntimeError("numba's parallel kernels give wrong results")
+
+
 _FREE = 2
 _PINNED = 1
 _DAMP = 1.0 - 0.01

@@ -38,6 +38,27 @@ def test_small_jobs_stay_on_numpy_unless_the_kernels_are_loaded(monkeypatch):
     assert _jit.kernels(1) is not None          # loaded now: no reason to avoid them
 
 
+def test_no_thread_safe_layer_means_numpy_with_the_reason(monkeypatch):
+    from grove.core import _kernels
+
+    def broken():
+        raise ValueError("No threading layer could be loaded.")
+
+    monkeypatch.setattr(_jit, "_STATE", {})
+    monkeypatch.setattr(_kernels, "check_threads", broken)
+    assert _jit.kernels() is None
+    assert "No threading layer" in _jit.status() and _jit.status().startswith("numpy")
+    xyz = np.random.default_rng(0).random((3000, 3)) * 50
+    assert core.classify_ground(xyz, core.CSF(cloth_resolution=1.0)).ground.any()  # numpy path
+
+
+def test_parallel_kernels_run_on_a_thread_safe_layer():
+    import numba
+
+    _jit.kernels()
+    assert numba.threading_layer() in ("tbb", "omp")
+
+
 def test_status_names_the_path(monkeypatch):
     _jit.kernels()
     assert _jit.status().startswith("numba ") and "compiled kernels" in _jit.status()
