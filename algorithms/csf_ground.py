@@ -178,8 +178,7 @@ def classify_cloud(cloud, algorithm, monitor=None):
     from .. import core
 
     classes = cloud.classification
-    noise = np.isin(np.arange(256), NOISE_CLASSES)      # class code -> is noise (table lookup)
-    included = ~(noise[classes] | cloud.withheld)
+    included = ~core.noise_mask(classes, cloud.withheld)
     if not included.any():
         raise core.InputError(QCoreApplication.translate(
             "GroveAlgorithm",

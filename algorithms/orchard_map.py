@@ -25,7 +25,6 @@ from .occupancy_grid import (
 )
 
 NOISE_CLASSES = (7, 18)
-_NOISE = np.isin(np.arange(256), NOISE_CLASSES)   # class code -> is noise
 
 
 class OrchardMapAlgorithm(GroveAlgorithm):
@@ -203,8 +202,7 @@ class OrchardMapAlgorithm(GroveAlgorithm):
             xyz, origin, classes, withheld, header = core.read_map_points(
                 inp, progress=steps.setProgress, is_cancelled=steps.isCanceled)
             crs = core.crs_of_header(header)
-        ignore = _NOISE[classes]         # a table lookup: faster than np.isin
-        ignore |= withheld
+        ignore = core.noise_mask(classes, withheld)
         del withheld
         if cloud is None:
             del classes

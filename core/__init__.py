@@ -22,6 +22,7 @@ from ._lasio import (
     check_output_path,
     crs_of_header,
     header_of,
+    noise_mask,
     open_chunks,
     read_cloud,
     write_cloud,

@@ -24,13 +24,17 @@ _STATE = {}
 MIN_WORK = 1_000_000
 
 
+def _disabled() -> bool:
+    return os.environ.get("GROVE_NO_JIT", "").strip() not in ("", "0")
+
+
 def kernels(work=None):
     """The compiled kernels module, or None (numba missing, broken or disabled).
 
     ``work`` (points, particle updates, ...) below :data:`MIN_WORK` also
     gives None, unless the kernels are loaded already.
     """
-    if os.environ.get("GROVE_NO_JIT", "").strip() not in ("", "0"):
+    if _disabled():
         return None
     mod = _STATE.get("mod")
     if mod is not None:
@@ -58,7 +62,7 @@ def kernels(work=None):
 
 def status() -> str:
     """One line for logs: which code path runs and why (does not import numba)."""
-    if os.environ.get("GROVE_NO_JIT", "").strip() not in ("", "0"):
+    if _disabled():
         return "numpy (compiled kernels disabled by GROVE_NO_JIT)"
     mod = _STATE.get("mod")
     if mod is not None:

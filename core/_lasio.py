@@ -28,6 +28,28 @@ from ._progress import as_monitor
 
 #: The extra dimension in which Grove stores the signed height above ground.
 HEIGHT_DIMENSION = "HeightAboveGround"
+#: classes never reclassified nor used in neighbourhoods (low and high noise)
+NOISE_CLASSES = (7, 18)
+_NOISE_TABLE = np.isin(np.arange(256), NOISE_CLASSES)     # class code -> is noise
+
+
+def noise_mask(classes: np.ndarray, withheld: Optional[np.ndarray] = None) -> np.ndarray:
+    """Points Grove leaves out: noise classes (7, 18) or, when given, withheld.
+
+    Parameters
+    ----------
+    classes : ndarray of uint8, shape (N,)
+    withheld : ndarray of bool, shape (N,), optional
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+        A table lookup, several times faster than ``np.isin``.
+    """
+    out = _NOISE_TABLE[np.asarray(classes, dtype=np.uint8)]
+    if withheld is not None:
+        out |= np.asarray(withheld, dtype=bool)
+    return out
 
 _LAS_SUFFIXES = (".las", ".laz")
 _LAS_SIGNATURE = b"LASF"

@@ -60,7 +60,7 @@ from typing import Dict, Optional, Sequence
 import numpy as np
 
 from ._errors import InputError
-from ._lasio import atomic_output, check_output_folder
+from ._lasio import NOISE_CLASSES, atomic_output, check_output_folder, noise_mask
 from ._msfeatures import (
     DEFAULT_MAX_NEIGHBORS,
     FEATURE_SETS,
@@ -111,8 +111,6 @@ __all__ = [
 
 #: the float32 extra dimension holding each point's classification confidence
 CONFIDENCE_DIMENSION = "Confidence"
-#: classes never reclassified nor used in neighbourhoods (low and high noise)
-NOISE_CLASSES = (7, 18)
 MODEL_FORMAT = "grove-multiscale-classifier"
 MODEL_VERSION = 1
 #: version of the feature computation; models record it and must match
@@ -1126,7 +1124,7 @@ def remove_small_clusters(xyz: np.ndarray, result: PointClassification, clean_cl
 
 def _usable(cloud) -> np.ndarray:
     """Points that take part: not noise (7, 18) and not withheld."""
-    return ~(np.isin(cloud.classification, NOISE_CLASSES) | cloud.withheld)
+    return ~noise_mask(cloud.classification, cloud.withheld)
 
 
 def labels_from_polygons(xy: np.ndarray, polygons: Sequence, outside: int = -1) -> np.ndarray:

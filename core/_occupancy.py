@@ -983,6 +983,8 @@ def read_map_points(path: str, chunk_size: int = 2_000_000, progress=None, is_ca
     scales = np.asarray(header.scales, dtype=np.float64)
     offsets = np.asarray(header.offsets, dtype=np.float64)
     i = 0
+    kern = kernels(total)
+    fields = None
     for chunk in prefetch(_coordinate_chunks(path, chunk_size)):   # decoded while converted
         m = len(chunk)
         if i + m > total:  # header count wrong: grow
@@ -992,9 +994,9 @@ def read_map_points(path: str, chunk_size: int = 2_000_000, progress=None, is_ca
             wh = np.resize(wh, grow)
             total = grow
         arr = chunk.array
-        kern = kernels(total)
-        fields = _class_fields(arr.dtype.names) if kern is not None else None
-        if fields is not None:      # one compiled pass over the records
+        if kern is not None and fields is None:
+            fields = _class_fields(arr.dtype.names)   # the same layout for every chunk
+        if kern is not None and fields:      # one compiled pass over the records
             craw, cmask, fraw, wmask = fields
             kern.map_chunk(arr["X"], arr["Y"], arr["Z"], arr[craw], cmask, arr[fraw], wmask,
                            *(float(v) for v in scales), *(float(offsets[d] - origin[d]) for d in range(3)),
