@@ -136,7 +136,7 @@ class CsfGroundAlgorithm(GroveAlgorithm):
         steps = self.multi_step(3, feedback)
         feedback.pushDebugInfo("grove.core: " + core.kernel_status())
         feedback.pushInfo(self.tr("Reading {0}").format(inp))
-        cloud = core.read_cloud(inp, **self._callbacks(steps))
+        cloud = core.read_cloud(inp, output=out, **self._callbacks(steps))
         if cloud.crs is None:
             self.warn(feedback, self.tr(
                 "The input has no CRS; the outputs will have none either. Assign one "

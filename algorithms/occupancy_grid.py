@@ -98,12 +98,13 @@ def write_map_outputs(alg, omap, out, counts, ros, free_t, occ_t, context, feedb
 
     mean = omap.mean()
     core.write_geotiff(out, [mean], omap.grid, omap.crs, nodata=float("nan"),
-                       band_names=["occupancy (posterior mean)"])
+                       band_names=["occupancy (posterior mean)"], predictor=False)
     results = {"OUTPUT": out}
     alg.style_output(context, out, OCCUPANCY_QML, alg.tr("Occupancy probability"))
     if counts:
         core.write_geotiff(counts, omap.count_bands(), omap.grid, omap.crs, nodata=float("nan"),
-                           band_names=["n (points)", "k (off-ground points)", "posterior std"])
+                           band_names=["n (points)", "k (off-ground points)", "posterior std"],
+                           predictor=False)
         results["OUTPUT_COUNTS"] = counts
         alg.style_output(context, counts, "counts.qml", alg.tr("Occupancy counts (n, k, posterior std)"))
     if ros:

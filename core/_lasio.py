@@ -6,6 +6,12 @@ changes only the dimensions an algorithm sets (for example
 the record back with the header, VLRs and EVLRs it came with.  Point order,
 point format, version, scales and offsets are kept.
 
+For a layered LAZ file (LAS 1.4, point formats 6–10) that is classified and
+written back as LAZ, even that is avoided: :func:`read_cloud` with ``output``
+decodes only the layers an algorithm reads, and :func:`write_cloud` re-encodes
+only the layers it changed and copies the others byte for byte
+(:mod:`grove.core._lazpatch`); the file is the same as a full re-compression.
+
 Outputs are written *atomically*: into a temporary file in the target folder
 that is renamed over the destination only once it is complete, so a failed
 or cancelled run leaves no (partial) output file.
@@ -228,40 +234,74 @@ class PointCloud:
     :meth:`xyz` returns coordinates relative to :attr:`origin` (the
     header's minimum, rounded to whole metres) in float64, so UTM-sized
     coordinates keep sub-millimetre precision in all computations.
+
+    A cloud read with ``read_cloud(path, output=...)`` from a layered LAZ
+    file may hold only the coordinates, returns, classification and flags
+    (see :func:`read_cloud`); it reads the rest of the file the first
+    time anything else is asked of it, so it behaves like a full cloud.
     """
 
-    def __init__(self, las, path: Optional[str] = None):
-        self.las = las
+    def __init__(self, las, path: Optional[str] = None, layered=None):
+        self._las = las
         self.path = path
+        #: the parsed source (grove.core._lazpatch.LayeredSource) of a partial read
+        self._layered = layered
+        #: extra dimensions set on a partial cloud: name -> (float32 values, description)
+        self._pending = {}
         hdr = las.header
         self.origin = np.floor(np.asarray(hdr.mins, dtype=np.float64))
         if not np.all(np.isfinite(self.origin)):
             self.origin = np.zeros(3)
 
+    @property
+    def las(self):
+        """The laspy record, read in full first if only some layers were decoded."""
+        if self._layered is not None:
+            self._read_rest()
+        return self._las
+
+    @property
+    def partial(self) -> bool:
+        """Whether only the coordinates, returns, classification and flags are in memory."""
+        return self._layered is not None
+
+    def _read_rest(self) -> None:
+        """Decode the whole file and apply the changes made so far."""
+        laspy = _laspy()
+        src, self._layered = self._layered, None
+        kwargs = {"laz_backend": _require_laz_backend(laspy, src.path)}
+        full = laspy.read(src.path, **kwargs)
+        full.classification = np.asarray(self._las.classification)
+        self._las = full
+        pending, self._pending = self._pending, {}
+        for name, (values, description) in pending.items():
+            self.set_extra_dimension(name, values, description=description)
+
     # -- basic facts ---------------------------------------------------
     def __len__(self) -> int:
-        return len(self.las.points)
+        return len(self._las.points)
 
     @property
     def n(self) -> int:
         """Number of points."""
-        return len(self.las.points)
+        return len(self._las.points)
 
     @property
     def point_format(self) -> int:
-        return self.las.header.point_format.id
+        return self._las.header.point_format.id
 
     @property
     def dimension_names(self) -> list:
-        return list(self.las.point_format.dimension_names)
+        names = list(self._las.point_format.dimension_names)
+        return names + [n for n in self._pending if n not in names]
 
     def has_dimension(self, name: str) -> bool:
-        return name in self.las.point_format.dimension_names
+        return name in self._pending or name in self._las.point_format.dimension_names
 
     @property
     def crs(self) -> Optional[str]:
         """The CRS as WKT or ``'EPSG:<code>'``, or ``None`` when the file has none."""
-        return crs_of_header(self.las.header)
+        return crs_of_header(self._las.header)
 
     # -- coordinates -----------------------------------------------------
     def xyz(self, local: bool = True) -> np.ndarray:
@@ -271,8 +311,8 @@ class PointCloud:
         from the integer record so no precision is lost.  Converted in
         cache-sized blocks on two threads (numpy releases the GIL).
         """
-        pts = self.las.points
-        hdr = self.las.header
+        pts = self._las.points
+        hdr = self._las.header
         n = len(pts)
         out = np.empty((n, 3), dtype=np.float64)
         shift = self.origin if local else np.zeros(3)
@@ -298,7 +338,7 @@ class PointCloud:
     @property
     def classification(self) -> np.ndarray:
         """Classification codes as ``uint8`` of shape ``(N,)`` (a copy)."""
-        return np.asarray(self.las.classification, dtype=np.uint8).copy()
+        return np.asarray(self._las.classification, dtype=np.uint8).copy()
 
     def set_classification(self, codes: np.ndarray, mask: Optional[np.ndarray] = None) -> None:
         """Set classification codes, optionally only where ``mask`` is true.
@@ -314,25 +354,29 @@ class PointCloud:
                 f"{self.point_format} (classes 0-31 only). Convert the cloud to "
                 "point format 6 or later."
             )
-        current = np.asarray(self.las.classification, dtype=np.uint8)
+        current = np.asarray(self._las.classification, dtype=np.uint8)
         if mask is None:
             new = np.broadcast_to(codes, current.shape).astype(np.uint8)
         else:
             new = current.copy()
             new[mask] = codes if codes.ndim == 0 else codes[mask] if codes.shape == current.shape else codes
-        self.las.classification = new
+        self._las.classification = new
 
     @property
     def withheld(self) -> np.ndarray:
         """Boolean ``(N,)``: the withheld flag of each point."""
         try:
-            return np.asarray(self.las.withheld, dtype=bool)
+            return np.asarray(self._las.withheld, dtype=bool)
         except Exception:  # pragma: no cover - every LAS format has it
             return np.zeros(self.n, dtype=bool)
 
     def get_dimension(self, name: str) -> np.ndarray:
         """A dimension's values (scaled if it is a scaled extra dimension)."""
-        return np.asarray(self.las[name])
+        if name in self._pending:
+            return self._pending[name][0]
+        if self._layered is not None and name not in _DECODED:
+            self._read_rest()
+        return np.asarray(self._las[name])
 
     def set_extra_dimension(self, name: str, values: np.ndarray,
                             dtype=np.float32, description: str = "") -> None:
@@ -340,19 +384,30 @@ class PointCloud:
 
         An existing dimension of that name keeps its type and is updated.
         """
+        if self._layered is not None:
+            existing = self._las.point_format.dimension_names
+            plain = name not in existing or (
+                self._las.point_format.dtype().fields[name][0] == np.dtype("<f4")
+                and getattr(self._las.point_format.dimension_by_name(name), "scales", None) is None)
+            if plain and np.dtype(dtype) == np.float32:
+                self._pending[name] = (np.asarray(values, dtype=np.float32), description)
+                return
+            self._read_rest()
         laspy = _laspy()
-        if name not in self.las.point_format.dimension_names:
-            _add_extra_dim(self.las, laspy.ExtraBytesParams(
+        if name not in self._las.point_format.dimension_names:
+            _add_extra_dim(self._las, laspy.ExtraBytesParams(
                 name=name, type=np.dtype(dtype), description=description[:31]))
-        self.las[name] = np.asarray(values).astype(self.las[name].dtype, copy=False)
+        self._las[name] = np.asarray(values).astype(self._las[name].dtype, copy=False)
 
     def subset(self, mask: np.ndarray) -> "PointCloud":
         """A new cloud with the points where ``mask`` is true (same header, VLRs)."""
+        if self._layered is not None:
+            self._read_rest()
         laspy = _laspy()
-        header = _copy_header(self.las.header)
-        new = laspy.LasData(header=header, points=self.las.points[mask])
-        if self.las.evlrs:
-            new.evlrs = self.las.evlrs
+        header = _copy_header(self._las.header)
+        new = laspy.LasData(header=header, points=self._las.points[mask])
+        if self._las.evlrs:
+            new.evlrs = self._las.evlrs
         return PointCloud(new, self.path)
 
 
@@ -366,7 +421,15 @@ def _copy_header(header):
     return copy.deepcopy(header)
 
 
-def read_cloud(path: str, progress=None, is_cancelled=None) -> PointCloud:
+#: what a partial read decodes (the layers of coordinates, returns, classes and flags)
+_DECODED = frozenset((
+    "X", "Y", "Z", "x", "y", "z", "return_number", "number_of_returns", "scanner_channel",
+    "classification", "synthetic", "key_point", "withheld", "overlap",
+    "scan_direction_flag", "edge_of_flight_line"))
+
+
+def read_cloud(path: str, progress=None, is_cancelled=None, *,
+               output: Optional[str] = None) -> PointCloud:
     """Read a whole LAS/LAZ file (LAS 1.0–1.4, point formats 0–10).
 
     Parameters
@@ -375,6 +438,16 @@ def read_cloud(path: str, progress=None, is_cancelled=None) -> PointCloud:
         The file.  It is validated first (exists, starts with ``LASF``).
     progress, is_cancelled : callable, optional
         See :mod:`grove.core._progress`.
+    output : str, optional
+        Where the cloud will be written after its classification and a
+        float32 extra dimension are set.  When this is a ``.laz`` path, the
+        input is a layered LAZ file (LAS 1.4, point formats 6–10) of at
+        least :data:`grove.core._jit.MIN_WORK` points and the compiled
+        kernels are available, only the coordinates, returns,
+        classification and flags are decoded, and :func:`write_cloud`
+        re-encodes only the changed layers, copying the others from the
+        input byte for byte (:mod:`grove.core._lazpatch`).  The output is
+        the same file either way; this is several times faster.
 
     Returns
     -------
@@ -393,6 +466,11 @@ def read_cloud(path: str, progress=None, is_cancelled=None) -> PointCloud:
     kwargs = {}
     if path.lower().endswith(".laz") or _is_compressed(path):
         kwargs["laz_backend"] = _require_laz_backend(laspy, path)
+    layered = _layered_input(path, output) if output is not None else None
+    if layered is not None:
+        sel = laspy.DecompressionSelection
+        kwargs["decompression_selection"] = (
+            sel.XY_RETURNS_CHANNEL | sel.Z | sel.CLASSIFICATION | sel.FLAGS)
     try:
         las = laspy.read(path, **kwargs)
     except Exception as exc:
@@ -402,7 +480,24 @@ def read_cloud(path: str, progress=None, is_cancelled=None) -> PointCloud:
             "re-exporting it."
         ) from exc
     mon.report(1.0)
-    return PointCloud(las, path)
+    return PointCloud(las, path, layered)
+
+
+def _layered_input(path: str, output: str):
+    """The parsed layered-LAZ source when a partial read + layer copy applies, else None."""
+    from . import _lazpatch
+
+    if not str(output).lower().endswith(".laz"):
+        return None
+    laspy = _laspy()
+    if getattr(laspy, "DecompressionSelection", None) is None:  # pragma: no cover - laspy < 2.4
+        return None
+    src, _why = _lazpatch.layered_source(path)
+    if src is None:
+        return None
+    if kernels(src.point_count) is None:
+        return None
+    return src
 
 
 def _is_compressed(path: str) -> bool:
@@ -430,12 +525,39 @@ def write_cloud(cloud: PointCloud, path: str, progress=None, is_cancelled=None) 
     if compress:
         kwargs["laz_backend"] = _require_laz_backend(laspy, path)
     mon.check()
+    if cloud.partial and compress:
+        from ._lazpatch import NotPatchable
+
+        try:
+            with atomic_output(path) as tmp:
+                with open(tmp, "wb") as fh:
+                    _write_layers(cloud, fh, mon)
+            mon.report(1.0)
+            return path
+        except NotPatchable:
+            pass                    # written in full below
     with atomic_output(path) as tmp:
         with open(tmp, "wb") as fh:
             _write_las(cloud.las, fh, **kwargs)
         mon.check()
     mon.report(1.0)
     return path
+
+
+def _write_layers(cloud: PointCloud, fh, monitor) -> None:
+    """Write a partial cloud by copying the unchanged LAZ layers of its source."""
+    from ._lazpatch import NotPatchable, rewrite_layers
+
+    if len(cloud._pending) > 1:
+        raise NotPatchable("more than one new extra dimension")
+    las = cloud._las
+    rec = las.points.array.view(np.uint8).reshape(len(las.points), -1)
+    returns = rec[:, 14]
+    channel = (rec[:, 15] >> np.uint8(4)) & np.uint8(3)
+    name, (values, description) = next(iter(cloud._pending.items()), (None, (None, "")))
+    rewrite_layers(cloud._layered, las.header, fh, np.asarray(las.classification, np.uint8),
+                   channel, returns, height=values, height_name=name or HEIGHT_DIMENSION,
+                   height_description=description, monitor=monitor)
 
 
 def _write_las(las, fh, do_compress: bool, laz_backend=None) -> None:

@@ -1332,7 +1332,7 @@ def _coordinate_chunks(path: str, chunk_size: int):
     try:
         with laspy.open(path, laz_backend=_require_laz_backend(laspy, path),
                         decompression_selection=sel) as reader:
-            yield from reader.chunk_iterator(int(chunk_size))
+            yield from _decoded_chunks(laspy, reader, int(chunk_size))
     except InputError:
         raise
     except TypeError:  # pragma: no cover - an older laspy without the keyword
@@ -1340,6 +1340,42 @@ def _coordinate_chunks(path: str, chunk_size: int):
     except Exception as exc:
         raise InputError(
             f"The point cloud '{path}' could not be read: {exc}. The file may be damaged.") from exc
+
+
+#: decode buffers in turn: the one being decoded, one waiting in the prefetch
+#: queue and the one the caller works on
+_RING = 3
+
+
+def _decoded_chunks(laspy, reader, chunk_size: int):
+    """``reader.chunk_iterator(chunk_size)``, decoding into a few reused buffers.
+
+    laspy allocates a new record per chunk, and the first write into new
+    memory is expensive on virtual machines; lazrs's decompressor can fill
+    an existing buffer instead.  Each chunk stays valid until ``_RING - 1``
+    further chunks have been taken (the prefetch queue of
+    :func:`read_map_points` holds one).  Falls back on laspy's iterator when
+    its decompressor is not reachable.
+    """
+    dec = getattr(getattr(reader, "point_source", None), "decompressor", None)
+    if dec is None or not hasattr(dec, "decompress_many"):  # pragma: no cover - other laspy
+        yield from reader.chunk_iterator(chunk_size)
+        return
+    fmt = reader.header.point_format
+    dt = fmt.dtype()
+    total = int(reader.header.point_count)
+    size = dt.itemsize
+    ring = [np.empty(min(chunk_size, max(total, 1)) * size, np.uint8)
+            for _ in range(min(_RING, -(-total // chunk_size)))]
+    done = 0
+    j = 0
+    while done < total:
+        m = min(chunk_size, total - done)
+        buf = ring[j % len(ring)][:m * size]
+        dec.decompress_many(buf)
+        yield laspy.PackedPointRecord(buf.view(dt), fmt)
+        done += m
+        j += 1
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,247 @@
+"""Compiled (numba) arithmetic coder for the layers of LAS 1.4 LAZ chunks.
+
+Used by :mod:`grove.core._lazpatch`, which re-encodes only the layers a
+Grove algorithm changes (the classification and extra bytes) and copies
+the others byte for byte.  Imported only once :func:`grove.core._jit.kernels`
+has found a working numba.
+
+The coder is the adaptive multi-symbol arithmetic coder of the LASzip format
+(A. Said's FastAC as adapted for LAZ): 32-bit interval, 15-bit
+distributions, models updated on a growing cycle and halved above 2**15
+counts.  One layer of one chunk is one coder with its own models; the
+models are chosen per point by a context, as the LAZ 1.4 "v3" item coders
+do for the classification (the last class of the same scanner channel and
+whether the point is a single return) and for each extra byte (the scanner
+channel).  The output equals lazrs's to the byte (tested).
+"""
+
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+_MASK = 0xFFFFFFFF
+_MIN_LENGTH = 0x01000000       # renormalise below 2**24
+_MAX_LENGTH = 0xFFFFFFFF
+_SHIFT = 15                    # distribution bits
+_MAX_COUNT = 1 << _SHIFT       # halve the counts above this total
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _model_update(k, dist, cnt, state, nsym):
+    # state[k] = (total_count, update_cycle, symbols_until_update)
+    total = state[k, 0] + state[k, 1]
+    if total > _MAX_COUNT:
+        total = 0
+        for s in range(nsym):
+            c = (cnt[k, s] + 1) >> 1
+            cnt[k, s] = c
+            total += c
+    state[k, 0] = total
+    scale = 0x80000000 // total
+    acc = 0
+    for s in range(nsym):
+        dist[k, s] = (scale * acc) >> (31 - _SHIFT)
+        acc += cnt[k, s]
+    cycle = (5 * state[k, 1]) >> 2
+    top = (nsym + 6) << 3
+    if cycle > top:
+        cycle = top
+    state[k, 1] = cycle
+    state[k, 2] = cycle
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _model_init(k, dist, cnt, state, nsym):
+    for s in range(nsym):
+        cnt[k, s] = 1
+    state[k, 0] = 0
+    state[k, 1] = nsym
+    _model_update(k, dist, cnt, state, nsym)
+    state[k, 1] = (nsym + 6) >> 1
+    state[k, 2] = (nsym + 6) >> 1
+
+
+@nb.njit(cache=True, nogil=True)
+def _encode(sym, mdl, nmodels, nsym, out):
+    """Encode symbols ``sym`` with models ``mdl`` into ``out``; returns the byte count.
+
+    The models start fresh (all counts 1).  Returns -1 when ``out`` is too
+    small (the caller then falls back on the full writer).
+    """
+    dist = np.zeros((nmodels, nsym), np.int64)
+    cnt = np.zeros((nmodels, nsym), np.int64)
+    state = np.zeros((nmodels, 3), np.int64)
+    ready = np.zeros(nmodels, np.bool_)
+    cap = out.shape[0]
+    base = 0
+    length = _MAX_LENGTH
+    pos = 0
+    last = nsym - 1
+    for i in range(sym.shape[0]):
+        k = mdl[i]
+        s = sym[i]
+        if not ready[k]:
+            _model_init(k, dist, cnt, state, nsym)
+            ready[k] = True
+        init_base = base
+        if s == last:
+            x = dist[k, s] * (length >> _SHIFT)
+            base = (base + x) & _MASK
+            length -= x
+        else:
+            length >>= _SHIFT
+            x = dist[k, s] * length
+            base = (base + x) & _MASK
+            length = dist[k, s + 1] * length - x
+        if init_base > base:                      # carry into the bytes already out
+            p = pos - 1
+            while p >= 0 and out[p] == 0xFF:
+                out[p] = 0
+                p -= 1
+            if p >= 0:
+                out[p] += 1
+        if length < _MIN_LENGTH:
+            while True:
+                if pos >= cap:
+                    return -1
+                out[pos] = (base >> 24) & 0xFF
+                pos += 1
+                base = (base << 8) & _MASK
+                length <<= 8
+                if length >= _MIN_LENGTH:
+                    break
+        cnt[k, s] += 1
+        state[k, 2] -= 1
+        if state[k, 2] == 0:
+            _model_update(k, dist, cnt, state, nsym)
+    # done(): one or two final bytes, then the zeros the decoder reads ahead
+    init_base = base
+    another = True
+    if length > 2 * _MIN_LENGTH:
+        base = (base + _MIN_LENGTH) & _MASK
+        length = _MIN_LENGTH >> 1
+    else:
+        base = (base + (_MIN_LENGTH >> 1)) & _MASK
+        length = _MIN_LENGTH >> 9
+        another = False
+    if init_base > base:
+        p = pos - 1
+        while p >= 0 and out[p] == 0xFF:
+            out[p] = 0
+            p -= 1
+        if p >= 0:
+            out[p] += 1
+    while True:
+        if pos >= cap:
+            return -1
+        out[pos] = (base >> 24) & 0xFF
+        pos += 1
+        base = (base << 8) & _MASK
+        length <<= 8
+        if length >= _MIN_LENGTH:
+            break
+    tail = 3 if another else 2
+    if pos + tail > cap:
+        return -1
+    for _ in range(tail):
+        out[pos] = 0
+        pos += 1
+    return pos
+
+
+@nb.njit(cache=True, nogil=True)
+def _class_symbols(cls, ch, rn, nr, s, e, sym, mdl):
+    """Symbols and models of the classification layer of points ``s+1 .. e-1``.
+
+    The context of a point is the last class of its scanner channel (or of
+    the point before, when the channel is new in the chunk) and whether it
+    is a single return.  Returns whether any class differs from that last
+    class (otherwise the layer is left empty).
+    """
+    last = np.zeros(4, np.int64)
+    used = np.zeros(4, np.bool_)
+    c0 = ch[s]
+    used[c0] = True
+    last[c0] = cls[s]
+    changed = False
+    for i in range(s + 1, e):
+        c = ch[i]
+        if not used[c]:
+            used[c] = True
+            last[c] = cls[i - 1]
+        lc = last[c]
+        r = rn[i]
+        n = nr[i]
+        single = (r == 1) and (r >= n)
+        sym[i - s - 1] = cls[i]
+        mdl[i - s - 1] = c * 64 + ((lc & 0x1F) << 1) + (1 if single else 0)
+        if cls[i] != lc:
+            changed = True
+        last[c] = cls[i]
+    return changed
+
+
+@nb.njit(cache=True, nogil=True)
+def _byte_symbols(col, ch, s, e, sym, mdl):
+    """Symbols (difference to the last byte of the same channel) of one extra-bytes layer."""
+    last = np.zeros(4, np.int64)
+    used = np.zeros(4, np.bool_)
+    c0 = ch[s]
+    used[c0] = True
+    last[c0] = col[s]
+    changed = False
+    for i in range(s + 1, e):
+        c = ch[i]
+        if not used[c]:
+            used[c] = True
+            last[c] = col[i - 1]
+        v = np.int64(col[i])
+        d = (v - last[c]) & 0xFF
+        sym[i - s - 1] = d
+        mdl[i - s - 1] = c
+        if d != 0:
+            changed = True
+            last[c] = v
+    return changed
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def encode_chunks(starts, ends, cls, ch, rn, nr, extra, out, offsets, sizes):
+    """Encode the classification layer and the extra-byte layers of many chunks.
+
+    Parameters
+    ----------
+    starts, ends : ndarray of int64, shape (C,)
+        Point ranges of the chunks.
+    cls, ch, rn, nr : ndarray of uint8, shape (N,)
+        Classification, scanner channel, return number and number of returns.
+    extra : ndarray of uint8, shape (N, B)
+        The extra bytes to encode (B may be 0).
+    out : ndarray of uint8
+        Output buffer; layer ``j`` of chunk ``c`` is written from
+        ``offsets[c, j]`` on (at most ``offsets[c, j + 1] - offsets[c, j]``
+        bytes, and the last layer to ``offsets[c, B + 1]``).
+    offsets : ndarray of int64, shape (C, B + 2)
+    sizes : ndarray of int64, shape (C, B + 1)
+        Filled with the layer sizes: 0 for a layer whose values never
+        change in the chunk, -1 when ``out`` was too small.
+    """
+    nb_ = extra.shape[1]
+    for c in nb.prange(starts.shape[0]):
+        s = starts[c]
+        e = ends[c]
+        m = max(e - s - 1, 0)
+        sym = np.empty(m, np.int64)
+        mdl = np.empty(m, np.int64)
+        changed = _class_symbols(cls, ch, rn, nr, s, e, sym, mdl)
+        if changed:
+            sizes[c, 0] = _encode(sym, mdl, 256, 256, out[offsets[c, 0]:offsets[c, 1]])
+        else:
+            sizes[c, 0] = 0
+        for j in range(nb_):
+            changed = _byte_symbols(extra[:, j], ch, s, e, sym, mdl)
+            if changed:
+                sizes[c, j + 1] = _encode(sym, mdl, 4, 256, out[offsets[c, j + 1]:offsets[c, j + 2]])
+            else:
+                sizes[c, j + 1] = 0
