@@ -217,3 +217,8 @@ def test_map_points_reading_is_the_numpy_one(monkeypatch, tmp_path, version, poi
     assert np.array_equal(a[2], b[2]) and np.array_equal(a[3], b[3])
     assert np.array_equal(b[2], np.asarray(las.classification)) and b[3].any() and not b[3].all()
     assert np.array_equal(b[3], np.asarray(las.withheld, dtype=bool))
+    # the coordinates of every chunk (LAZ chunks are decoded into three reused buffers)
+    hdr = las.header
+    for d, name in enumerate("XYZ"):
+        want = np.asarray(las.points.array[name]) * hdr.scales[d] + (hdr.offsets[d] - b[1][d])
+        assert np.array_equal(b[0][:, d], want), name
