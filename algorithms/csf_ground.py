@@ -186,7 +186,7 @@ def classify_cloud(cloud, algorithm, monitor=None):
             "nothing to classify. Reset the classification of the cloud first."))
     xyz = cloud.xyz()
     sub = xyz if included.all() else xyz[included]
-    result = core.classify_ground(sub, algorithm, progress=monitor)
+    result = core.classify_ground(sub, algorithm, progress=monitor, height_dtype=np.float32)
     if included.all():
         height = result.height
         ground = result.ground
@@ -200,7 +200,7 @@ def classify_cloud(cloud, algorithm, monitor=None):
     new = ground.view(np.uint8) + np.uint8(1)          # 2 ground, 1 off-ground
     new[~included] = classes[~included]
     cloud.set_classification(new)
-    cloud.set_extra_dimension(core.HEIGHT_DIMENSION, height.astype(np.float32),
+    cloud.set_extra_dimension(core.HEIGHT_DIMENSION, np.asarray(height, dtype=np.float32),
                               description="Height above CSF cloth (m)")
     return result, ground, included
 

@@ -115,9 +115,12 @@ def warm_up():
             try:
                 rng = np.random.default_rng(0)
                 xyz = np.column_stack([rng.random(2000) * 20, rng.random(2000) * 20, rng.random(2000)])
-                core.classify_ground(xyz, core.CSF(cloth_resolution=1.0, iterations=3))
+                core.classify_ground(xyz, core.CSF(cloth_resolution=1.0, iterations=3),
+                                     height_dtype=np.float32)
                 core.classify_ground(xyz, core.CSF(cloth_resolution=1.0, iterations=3,
-                                                   slope_smoothing=True))
+                                                   slope_smoothing=True), height_dtype=np.float32)
+                from grove.core._blocks import bbox
+                bbox(np.zeros((1 << 17, 3)))       # the bounds kernel (larger clouds only)
             finally:
                 _jit.MIN_WORK = saved
         LOAD_SECONDS = time.perf_counter() - t0
@@ -126,14 +129,18 @@ def warm_up():
 
 def run_grove(xyz: np.ndarray, res, rigidness, threshold, smoothing, time_step=0.65,
               iterations=500):
-    """Ground mask from grove.core.classify_ground and the seconds it took (kernels loaded)."""
+    """Ground mask from grove.core.classify_ground and the seconds it took (kernels loaded).
+
+    The time includes the height above the cloth of every point, stored as
+    float32 as ``grove:csfground`` does (the library computes no heights).
+    """
     import grove.core as core
 
     warm_up()
     p = core.CSF(cloth_resolution=res, rigidness=rigidness, class_threshold=threshold,
                  slope_smoothing=smoothing, time_step=time_step, iterations=iterations)
     t0 = time.perf_counter()
-    r = core.classify_ground(xyz, p)
+    r = core.classify_ground(xyz, p, height_dtype=np.float32)
     return r.ground, time.perf_counter() - t0
 
 
@@ -247,7 +254,11 @@ xyz = np.load(sys.argv[2])
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 res, rig, thr, sm = float(sys.argv[4]), int(sys.argv[5]), float(sys.argv[6]), sys.argv[7] == "1"
 run = b.run_official if sys.argv[1] == "official" else b.run_grove
-mask, seconds = run(xyz, res, rig, thr, sm)
+times = []
+for _ in range(int(sys.argv[8])):          # small clouds: the median of a few runs
+    mask, seconds = run(xyz, res, rig, thr, sm)
+    times.append(seconds)
+seconds = float(np.median(times))
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 np.save(sys.argv[3], mask)
 print(json.dumps(dict(seconds=seconds, peak=peak, base=base, load=b.LOAD_SECONDS)))
@@ -258,8 +269,10 @@ def measure(which, npy, params, out_mask):
     """Run one implementation in a fresh process: seconds, peak and baseline RSS (bytes)."""
     res, rig, thr, sm = params
     code = WORKER.format(here=HERE)
+    n = int(np.load(npy, mmap_mode="r").shape[0])
+    repeat = 5 if n < 10_000_000 else 1      # a few milliseconds are mostly noise
     cp = subprocess.run([sys.executable, "-c", code, which, npy, out_mask, str(res), str(rig),
-                         str(thr), "1" if sm else "0"], capture_output=True, text=True)
+                         str(thr), "1" if sm else "0", str(repeat)], capture_output=True, text=True)
     if cp.returncode != 0:
         raise RuntimeError(f"{which} failed: {cp.stderr[-2000:]}")
     return json.loads(cp.stdout.strip().splitlines()[-1])

@@ -46,10 +46,23 @@ def _bbox_block(xyz: np.ndarray):
 def bbox(xyz: np.ndarray):
     """``(xyz.min(axis=0), xyz.max(axis=0))`` of an (N, 3) array, a few times faster.
 
-    Large arrays are reduced in 8 row blocks on two threads.  NaN anywhere
-    gives NaN in the result, as numpy's own reduction does.
+    Large arrays are reduced in 8 row blocks on two threads (one compiled
+    pass when the kernels are there).  NaN anywhere gives NaN in the
+    result, as numpy's own reduction does.
     """
     n = xyz.shape[0]
+    if n >= 1 << 17 and xyz.dtype == np.float64 and xyz.ndim == 2 and xyz.shape[1] == 3 \
+            and xyz.flags.c_contiguous:
+        from ._jit import kernels
+
+        kern = kernels(n)
+        if kern is not None:
+            part = kern.bounds(xyz, 8)        # one pass over the rows, on both cores
+            mn, mx = part[:, :3].min(axis=0), part[:, 3:6].max(axis=0)
+            nan = part[:, 6:].any(axis=0)
+            mn[nan] = np.nan
+            mx[nan] = np.nan
+            return mn, mx
     if n < 1 << 21:
         return _bbox_block(xyz)
     step = -(-n // 8)

@@ -74,6 +74,12 @@ BYTES_PER_PARTICLE = 8 * 3 + 1 + 1 + 16 + 256 + 16 + 5 * 17
 #: the compiled simulation splits the rows between two threads from this size on
 MIN_SPLIT_ROWS = 24
 MIN_SPLIT_PARTICLES = 20_000
+#: smaller cloths (down to this many particles) go on two threads too once
+#: they have run SPLIT_AFTER iterations on one without stopping: the
+#: two-thread driver costs about 0.1 ms per iteration, which short runs
+#: (most stop within a few dozen iterations) do not win back
+MIN_LATE_SPLIT_PARTICLES = 2_000
+SPLIT_AFTER = 16
 
 _DAMPING = 0.01
 _EARLY_STOP = 0.005
@@ -211,15 +217,26 @@ class SequentialCloth:
     def _compiled(self, kern, n_iter, mon):
         """Iterations 0 .. n_iter-1 as the library runs them, by the compiled kernel."""
         ny, nx, wp = self.ny, self.nx, self.wp
-        rowfree = np.count_nonzero(self.state.reshape(ny + 4, wp)[2:ny + 2] == _FREE,
-                                   axis=1).astype(np.int64)
+        free = self.state.reshape(ny + 4, wp)[2:ny + 2, 2:nx + 2] == _FREE
+        rowfree = np.zeros((3, ny), dtype=np.int64)     # per row: free count, first, last column
+        rowfree[0] = np.count_nonzero(free, axis=1)
+        rowfree[1] = np.argmax(free, axis=1)
+        rowfree[2] = nx - 1 - np.argmax(free[:, ::-1], axis=1)
         off = np.ascontiguousarray(self.off[:, 0])
-        if threads() > 1 and ny >= MIN_SPLIT_ROWS and nx * ny >= MIN_SPLIT_PARTICLES:
+        split = threads() > 1 and ny >= MIN_SPLIT_ROWS
+        if split and nx * ny >= MIN_SPLIT_PARTICLES:
             return self._two_threads(kern, n_iter, mon, rowfree, off)
+        late = split and nx * ny >= MIN_LATE_SPLIT_PARTICLES and n_iter > SPLIT_AFTER
         # about 2M particle updates per call between two cancellation checks
         per_call = max(1, min(n_iter, 2_000_000 // max(nx * ny, 1)))
+        if late:
+            per_call = min(per_call, SPLIT_AFTER)
         done = 0
         while done < n_iter:
+            if late and done >= SPLIT_AFTER:
+                # the sweep from this state on two threads gives the same iterations
+                return done + self._two_threads(kern, n_iter - done, mon, rowfree, off,
+                                                base=done)
             if mon is not None:
                 mon.step(done / n_iter)
             k = min(per_call, n_iter - done)
@@ -234,7 +251,7 @@ class SequentialCloth:
             mon.check()
         return n_iter
 
-    def _two_threads(self, kern, n_iter, mon, rowfree, off):
+    def _two_threads(self, kern, n_iter, mon, rowfree, off, base=0):
         """The compiled sweep on two threads, one iteration apart, with the sequential result.
 
         Thread A owns rows ``[0, h)``, thread B rows ``[h, ny)``.  In phase
@@ -249,7 +266,8 @@ class SequentialCloth:
         ``m`` does.  The early stop of iteration ``m-1`` is known at the
         end of phase ``m``, when A has already started iteration ``m``: the
         state saved at the start of the phase is restored and iteration
-        ``m-1`` finished alone.
+        ``m-1`` finished alone.  It may start from any state between two
+        iterations (``base`` iterations already run, for the progress).
         """
         from concurrent.futures import ThreadPoolExecutor
 
@@ -278,7 +296,7 @@ class SequentialCloth:
         with ThreadPoolExecutor(max_workers=1) as pool:
             for m in range(n_iter + 1):
                 if mon is not None:
-                    mon.step(m / (n_iter + 1))
+                    mon.step((base + m) / (base + n_iter + 1))
                 if m == n_iter:
                     finish()
                     return n_iter

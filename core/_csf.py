@@ -326,7 +326,7 @@ class GroundResult:
     ----------
     ground : ndarray, shape (N,), bool
         Ground points.
-    height : ndarray, shape (N,), float64
+    height : ndarray, shape (N,), float64 (or ``height_dtype``)
         Signed height of each point above the cloth (``z - cloth``).
     cloth : ClothSurface
         The final cloth.
@@ -929,7 +929,7 @@ def _classify(xyz, inv, ox, oy, res, thr, mon, dtype=np.float64):
 
 
 def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
-                    is_cancelled=None) -> GroundResult:
+                    is_cancelled=None, height_dtype=np.float64) -> GroundResult:
     """Classify ground points with the Cloth Simulation Filter.
 
     Parameters
@@ -942,6 +942,10 @@ def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
     progress, is_cancelled : callable, optional
         See :mod:`grove.core._progress`.  Cancellation is checked at least
         once per chunk of points and per simulation iteration.
+    height_dtype : numpy dtype, default float64
+        Type of :attr:`GroundResult.height`.  The heights are computed in
+        float64 either way; ``np.float32`` stores them as a LAS extra
+        dimension does, in half the memory.
 
     Returns
     -------
@@ -999,7 +1003,7 @@ def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
     mon.step(0.87)
 
     ground, height = _classify(xyz, pos, ox, oy, res, algorithm.class_threshold,
-                               mon.sub(0.87, 1.0))
+                               mon.sub(0.87, 1.0), dtype=np.dtype(height_dtype))
     mon.report(1.0)
     cloth = ClothSurface(x0=ox, y0=oy, resolution=res, heights=-pos)
     return GroundResult(ground=ground, height=height, cloth=cloth, iterations_run=n_it)

@@ -37,7 +37,7 @@ _EARLY_STOP = 0.005
 
 
 @nb.njit(cache=True, nogil=True)
-def cloth_iterations(pos, old, state, hv, rowfree, nx, ny, wp, off, acc, sgl, dbl, n_iter):
+def cloth_iterations(pos, old, state, hv, rows, nx, ny, wp, off, acc, sgl, dbl, n_iter):
     """Up to ``n_iter`` iterations of the library's sequential cloth simulation, in place.
 
     Parameters
@@ -47,8 +47,9 @@ def cloth_iterations(pos, old, state, hv, rowfree, nx, ny, wp, off, acc, sgl, db
         on the grid padded by two ghost rows and columns on each side.
     state : ndarray of int8, same shape
         0 ghost, 1 pinned, 2 free.
-    rowfree : ndarray of int64, shape (ny,)
-        Free particles per row (kept up to date).
+    rows : ndarray of int64, shape (3, ny)
+        Per row: the free particles, and the first and last column holding
+        one (kept up to date; the columns only matter where there are any).
     off : ndarray of int64, shape (16,)
         Flat offsets of the 16 neighbours in the library's order.
     acc, sgl, dbl : float
@@ -64,9 +65,9 @@ def cloth_iterations(pos, old, state, hv, rowfree, nx, ny, wp, off, acc, sgl, db
         particle is left (later iterations change nothing).
     """
     for t in range(n_iter):
-        collide_verlet_rows(pos, old, state, hv, rowfree, 0, ny, nx, wp, acc, False, True)
-        sweep_rows(pos, state, rowfree, 0, ny, nx, ny, wp, off, sgl, dbl)
-        maxdiff, free = collide_verlet_rows(pos, old, state, hv, rowfree, 0, ny, nx, wp, acc,
+        collide_verlet_rows(pos, old, state, hv, rows, 0, ny, nx, wp, acc, False, True)
+        sweep_rows(pos, state, rows, 0, ny, nx, ny, wp, off, sgl, dbl)
+        maxdiff, free = collide_verlet_rows(pos, old, state, hv, rows, 0, ny, nx, wp, acc,
                                             True, False)
         if maxdiff != 0.0 and maxdiff < _EARLY_STOP:
             return t + 1, 1
@@ -331,7 +332,7 @@ def scale_coordinates(X, Y, Z, sx, sy, sz, ax, ay, az, out):
 
 
 @nb.njit(cache=True, nogil=True)
-def collide_verlet_rows(pos, old, state, hv, rowfree, r0, r1, nx, wp, acc, collide, verlet):
+def collide_verlet_rows(pos, old, state, hv, rows, r0, r1, nx, wp, acc, collide, verlet):
     """Rows ``r0 .. r1-1``: the terrain collision of the previous iteration, then the Verlet step.
 
     Each particle's collision (with its share of the largest move) comes
@@ -342,11 +343,13 @@ def collide_verlet_rows(pos, old, state, hv, rowfree, r0, r1, nx, wp, acc, colli
     maxdiff = 0.0
     free = 0
     for j in range(r0, r1):
-        if rowfree[j] == 0:
+        if rows[0, j] == 0:
             continue
         base = (j + 2) * wp + 2
         left = 0
-        for k in range(base, base + nx):
+        first = nx
+        last = -1
+        for k in range(base + rows[1, j], base + rows[2, j] + 1):
             if state[k] != _FREE:
                 continue
             if collide:
@@ -359,26 +362,43 @@ def collide_verlet_rows(pos, old, state, hv, rowfree, r0, r1, nx, wp, acc, colli
                     state[k] = _PINNED
                     continue
             left += 1
+            c = k - base
+            if c < first:
+                first = c
+            last = c
             if verlet:
                 p = pos[k]
                 pos[k] = (p + (p - old[k]) * _DAMP) + acc
                 old[k] = p
-        rowfree[j] = left
+        rows[0, j] = left
+        rows[1, j] = first
+        rows[2, j] = last
         free += left
     return maxdiff, free
 
 
 @nb.njit(cache=True, nogil=True)
-def sweep_rows(pos, state, rowfree, r0, r1, nx, ny, wp, off, sgl, dbl):
-    """The constraint sweep of rows ``r0 .. r1-1`` in raster order (as :func:`cloth_iterations`)."""
+def sweep_rows(pos, state, rows, r0, r1, nx, ny, wp, off, sgl, dbl):
+    """The constraint sweep of rows ``r0 .. r1-1`` in raster order (as :func:`cloth_iterations`).
+
+    A particle's 16 neighbours lie within two rows and two columns, so only
+    the columns within two of a free particle in the rows within two can
+    change: the rest of the row (pinned particles with no free neighbour)
+    is skipped, as are whole rows with no free particle near.
+    """
     for j in range(r0, r1):
         near = 0
+        lo = nx
+        hi = -1
         for jj in range(max(0, j - 2), min(ny, j + 3)):
-            near += rowfree[jj]
+            if rows[0, jj] > 0:
+                near += rows[0, jj]
+                lo = min(lo, rows[1, jj])
+                hi = max(hi, rows[2, jj])
         if near == 0:
             continue
         base = (j + 2) * wp + 2
-        for k in range(base, base + nx):
+        for k in range(base + max(0, lo - 2), base + min(nx, hi + 3)):
             s1 = state[k]
             for q in range(off.shape[0]):
                 k2 = k + off[q]
@@ -417,3 +437,50 @@ def heights_two(xyz, a1, b1, c1, d1, a2, b2, c2, d2, ox, oy, res, nx, h1, h2):
         z = xyz[i, 2]
         h1[i] = _interpolate(a1, b1, c1, d1, kk, sx, sy) + z
         h2[i] = _interpolate(a2, b2, c2, d2, kk, sx, sy) + z
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def bounds(xyz, parts):
+    """Per-part minima and maxima of an (N, 3) float64 array, one pass.
+
+    Returns an array of shape (parts, 9): minima, maxima and, per axis,
+    whether a NaN was seen (numpy's reduction gives NaN then).
+    """
+    n = xyz.shape[0]
+    out = np.empty((parts, 9))
+    step = (n + parts - 1) // parts
+    for p in nb.prange(parts):
+        s = p * step
+        e = min(n, s + step)
+        a0 = np.inf
+        a1 = np.inf
+        a2 = np.inf
+        b0 = -np.inf
+        b1 = -np.inf
+        b2 = -np.inf
+        n0 = False
+        n1 = False
+        n2 = False
+        for i in range(s, e):
+            x = xyz[i, 0]
+            y = xyz[i, 1]
+            z = xyz[i, 2]
+            n0 |= x != x
+            n1 |= y != y
+            n2 |= z != z
+            a0 = min(a0, x)
+            b0 = max(b0, x)
+            a1 = min(a1, y)
+            b1 = max(b1, y)
+            a2 = min(a2, z)
+            b2 = max(b2, z)
+        out[p, 0] = a0
+        out[p, 1] = a1
+        out[p, 2] = a2
+        out[p, 3] = b0
+        out[p, 4] = b1
+        out[p, 5] = b2
+        out[p, 6] = 1.0 if n0 else 0.0
+        out[p, 7] = 1.0 if n1 else 0.0
+        out[p, 8] = 1.0 if n2 else 0.0
+    return out

@@ -69,16 +69,19 @@ def test_status_names_the_path(monkeypatch):
 
 
 @pytest.mark.parametrize("rigidness", [1, 2, 3])
-@pytest.mark.parametrize("two_threads", [False, True])
+@pytest.mark.parametrize("two_threads", [False, True, "late"])
 def test_simulation_is_bitwise_the_pipelines(monkeypatch, rigidness, two_threads):
     """Random terrains with walls (hanging cloth) and flat parts (early stop).
 
     With ``two_threads`` every grid is split between two threads (one
-    iteration apart, with a roll-back at the early stop).
+    iteration apart, with a roll-back at the early stop); with ``"late"``
+    the first 7 iterations run on one thread and the rest on two.
     """
-    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0 if two_threads else 10 ** 12)
+    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0 if two_threads is True else 10 ** 12)
+    monkeypatch.setattr(_clothsim, "MIN_LATE_SPLIT_PARTICLES", 0 if two_threads else 10 ** 12)
+    monkeypatch.setattr(_clothsim, "SPLIT_AFTER", 7)
     monkeypatch.setattr(_clothsim, "threads", lambda: 2)
-    rng = np.random.default_rng(rigidness + 10 * two_threads)
+    rng = np.random.default_rng(rigidness + 10 * {False: 0, True: 1, "late": 2}[two_threads])
     lo = _clothsim.MIN_SPLIT_ROWS if two_threads else 3
     for _trial in range(12):
         ny, nx = int(rng.integers(lo, lo + 60)), int(rng.integers(3, 60))
@@ -222,3 +225,21 @@ def test_map_points_reading_is_the_numpy_one(monkeypatch, tmp_path, version, poi
     for d, name in enumerate("XYZ"):
         want = np.asarray(las.points.array[name]) * hdr.scales[d] + (hdr.offsets[d] - b[1][d])
         assert np.array_equal(b[0][:, d], want), name
+
+
+def test_bounds_are_numpys(monkeypatch):
+    """The one-pass bounds kernel gives numpy's min/max, NaN and infinities included."""
+    from grove.core._blocks import bbox
+
+    rng = np.random.default_rng(4)
+    xyz = rng.normal(0, 1000, (2_100_003, 3))
+    xyz[123_456, 0] = -np.inf
+    xyz[2_000_001, 2] = 1e300
+    for nan_at in (None, (17, 1), (2_100_002, 2)):
+        if nan_at is not None:
+            xyz[nan_at] = np.nan
+        a, b = _both(monkeypatch, lambda: bbox(xyz))
+        want = (np.min(xyz, axis=0), np.max(xyz, axis=0))
+        for got in (a, b):
+            np.testing.assert_array_equal(got[0], want[0])
+            np.testing.assert_array_equal(got[1], want[1])
