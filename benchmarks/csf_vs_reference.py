@@ -270,7 +270,7 @@ def measure(which, npy, params, out_mask):
     res, rig, thr, sm = params
     code = WORKER.format(here=HERE)
     n = int(np.load(npy, mmap_mode="r").shape[0])
-    repeat = 5 if n < 10_000_000 else 1      # a few milliseconds are mostly noise
+    repeat = 5 if n < 10_000_000 else 3      # medians: single runs vary with fresh memory
     cp = subprocess.run([sys.executable, "-c", code, which, npy, out_mask, str(res), str(rig),
                          str(thr), "1" if sm else "0", str(repeat)], capture_output=True, text=True)
     if cp.returncode != 0:
