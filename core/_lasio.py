@@ -385,12 +385,14 @@ class PointCloud:
         An existing dimension of that name keeps its type and is updated.
         """
         if self._layered is not None:
-            existing = self._las.point_format.dimension_names
-            plain = name not in existing or (
-                self._las.point_format.dtype().fields[name][0] == np.dtype("<f4")
-                and getattr(self._las.point_format.dimension_by_name(name), "scales", None) is None)
+            fmt = self._las.point_format
+            plain = name not in fmt.dimension_names or (
+                name in set(fmt.extra_dimension_names)
+                and fmt.dtype().fields[name][0] == np.dtype("<f4")
+                and getattr(fmt.dimension_by_name(name), "scales", None) is None)
             if plain and np.dtype(dtype) == np.float32:
-                self._pending[name] = (np.asarray(values, dtype=np.float32), description)
+                # a copy: later changes to the caller's array must not reach the file
+                self._pending[name] = (np.array(values, dtype=np.float32), description)
                 return
             self._read_rest()
         laspy = _laspy()
@@ -551,13 +553,15 @@ def _write_layers(cloud: PointCloud, fh, monitor) -> None:
     if len(cloud._pending) > 1:
         raise NotPatchable("more than one new extra dimension")
     las = cloud._las
+    if not len(las.points):
+        raise NotPatchable("no points")
     rec = las.points.array.view(np.uint8).reshape(len(las.points), -1)
     returns = rec[:, 14]
     channel = (rec[:, 15] >> np.uint8(4)) & np.uint8(3)
     name, (values, description) = next(iter(cloud._pending.items()), (None, (None, "")))
     rewrite_layers(cloud._layered, las.header, fh, np.asarray(las.classification, np.uint8),
                    channel, returns, height=values, height_name=name or HEIGHT_DIMENSION,
-                   height_description=description, monitor=monitor)
+                   height_description=description, monitor=monitor, points=las.points)
 
 
 def _write_las(las, fh, do_compress: bool, laz_backend=None) -> None:
@@ -580,12 +584,16 @@ def _write_las(las, fh, do_compress: bool, laz_backend=None) -> None:
             writer.write_evlrs(las.evlrs)
 
 
-def _grow_header(header, points) -> None:
-    """``LasHeader.grow(points)`` (laspy 2.x): the same fields, computed blockwise on two threads."""
+def _grow_header(header, points, extra: bool = True, gps: bool = True) -> None:
+    """``LasHeader.grow(points)`` (laspy 2.x): the same fields, computed blockwise on two threads.
+
+    ``extra=False`` leaves the extra-bytes statistics alone and ``gps=False``
+    the GPS time range (for a record whose other fields were not decoded).
+    """
     arr = points.array
     n = len(arr)
     names = arr.dtype.names
-    has_gps = "gps_time" in names
+    has_gps = gps and "gps_time" in names
     block = _BLOCK
 
     def work(s):
@@ -613,7 +621,7 @@ def _grow_header(header, points) -> None:
             if counts[r]:
                 by_return[r - 1] += counts[r]
     header.point_count += n
-    vlrs = header.vlrs.get("ExtraBytesVlr")
+    vlrs = header.vlrs.get("ExtraBytesVlr") if extra else None
     if vlrs:
         vlrs[0].grow(points)
 

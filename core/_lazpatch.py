@@ -22,9 +22,12 @@ item coders version 3):
   (and for variable chunks the point count) of every chunk.
 
 Any other layout (point formats 0–5, older LASzip versions, EVLRs before
-the chunk table, an existing ``HeightAboveGround`` that is not plain
-float32) is reported by :func:`layered_source` as not patchable, and the
-caller writes the whole cloud the usual way.
+the chunk table) is reported by :func:`layered_source`, and any change this
+writer cannot make by copying layers (an existing ``HeightAboveGround`` that
+is not plain float32 extra bytes, points of several scanner channels with a
+new extra dimension, empty or inconsistent chunks) raises
+:class:`NotPatchable` in :func:`rewrite_layers` before the output is
+complete; the caller then writes the whole cloud the usual way.
 """
 
 from __future__ import annotations
@@ -132,7 +135,7 @@ def _chunk_table(src: LayeredSource):
         fh.seek(src.offset_to_points)
         table = lazrs.read_chunk_table(fh, lazrs.LazVlr(src.laszip_record))
     if table is None:
-        raise ValueError("the LAZ file has no chunk table")
+        raise NotPatchable("the LAZ file has no chunk table")
     return [(int(c), int(b)) for c, b in table]
 
 
@@ -178,7 +181,7 @@ def _new_record(src: LayeredSource, n_extra_new: int) -> bytes:
 
 def rewrite_layers(src: LayeredSource, header, fh, classification, channel, returns,
                    height=None, height_name: str = "HeightAboveGround",
-                   height_description: str = "", monitor=None) -> None:
+                   height_description: str = "", monitor=None, points=None) -> None:
     """Write ``src`` to ``fh`` with new classes and (optionally) a float32 extra dimension.
 
     Parameters
@@ -201,12 +204,17 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
         it as plain float32.
     monitor : grove.core._progress.Monitor, optional
         Progress from 0 to 1 and cancellation between batches of chunks.
+    points : laspy point record, optional
+        The decoded points (coordinates and returns at least): the header's
+        bounds and points per return are then computed from them, as
+        laspy's writer does; otherwise the input's are kept.
 
     Raises
     ------
-    ValueError
-        When the file does not have the layout this writer copies (the
-        caller then writes the cloud in full).
+    NotPatchable
+        When the file or the change does not have the layout this writer
+        copies (the caller then writes the cloud in full).  Raised before
+        the output is complete; the caller discards what was written.
     """
     import laspy
     import lazrs
@@ -216,29 +224,52 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
     n = int(header.point_count)
     if len(classification) != n:
         raise ValueError("classification has the wrong length")
+    if n == 0:
+        raise NotPatchable("no points")
     ch_all = np.asarray(channel)
     if height is not None and n and int(ch_all.min()) != int(ch_all.max()):
         # lazrs and LASzip disagree on the extra-bytes context when points of
         # several scanner channels interleave: leave such files to the full writer
         raise NotPatchable("points of several scanner channels")
     table = _chunk_table(src)
+    variable = struct.unpack_from("<I", src.laszip_record, 12)[0] == 0xFFFFFFFF
     hdr = copy.deepcopy(header)
     try:
         hdr.vlrs.pop(hdr.vlrs.index("LasZipVlr"))
     except ValueError:
         pass
+    if points is not None:
+        from ._lasio import _grow_header
+
+        # bounds and points per return from the points, as laspy's writer
+        # (the extra-bytes statistics of the copied layers stay the input's)
+        eb = hdr.vlrs.get("ExtraBytesVlr")
+        kept = [copy.deepcopy(st) for st in eb[0].extra_bytes_structs] if eb else None
+        hdr.partial_reset()
+        _grow_header(hdr, points, extra=False, gps=False)
+        if kept is not None:
+            import ctypes
+
+            for st, old in zip(eb[0].extra_bytes_structs, kept):
+                ctypes.memmove(ctypes.addressof(st), ctypes.addressof(old), ctypes.sizeof(st))
+        if hdr.point_count != n:      # pragma: no cover - the record is the header's
+            raise NotPatchable("the points are not the header's")
     n_old = src.extra_bytes
     hag_at = None                       # byte offset of the height in the extra bytes
     if height is not None:
         fmt = hdr.point_format
         std = fmt.size - fmt.num_extra_bytes
         if height_name in fmt.dimension_names:
+            if height_name not in set(fmt.extra_dimension_names):
+                raise NotPatchable(f"{height_name} is a standard dimension")
             dt = fmt.dtype()
             field = dt.fields[height_name]
             dim = fmt.dimension_by_name(height_name)
             if field[0] != np.dtype("<f4") or getattr(dim, "scales", None) is not None:
                 raise NotPatchable(f"{height_name} exists with another type")
             hag_at = field[1] - std
+            if hag_at < 0 or hag_at + 4 > n_old:      # pragma: no cover - extra bytes follow
+                raise NotPatchable(f"{height_name} is not in the extra bytes")
         else:
             hdr.add_extra_dims([laspy.ExtraBytesParams(
                 name=height_name, type=np.float32, description=height_description[:31])])
@@ -247,7 +278,7 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
         _grow_extra_bytes_vlr(hdr, height_name, height)
     n_new = n_old if (height is None or hag_at < n_old) else n_old + 4
     if hdr.point_format.num_extra_bytes != n_new:
-        raise ValueError("unexpected extra-bytes layout")
+        raise NotPatchable("unexpected extra-bytes layout")
     record = _new_record(src, n_new)
     hdr.vlrs.append(laspy.vlrs.known.LasZipVlr(record))
     hdr.are_points_compressed = True
@@ -286,8 +317,12 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
                 heads = []
                 starts = np.empty(len(batch), np.int64)
                 ends = np.empty(len(batch), np.int64)
-                for j, (_, size) in enumerate(batch):
+                for j, (listed, size) in enumerate(batch):
+                    if size < raw_old + 4 + 4 * n_layers_old or pos + size > src.chunk_table_offset:
+                        raise NotPatchable("a chunk too small for its layers")
                     count = struct.unpack_from("<I", view, pos + raw_old)[0]
+                    if count == 0 or (count != listed if variable else count > listed):
+                        raise NotPatchable("a chunk's point count differs from the chunk table's")
                     sizes = np.frombuffer(view, "<u4", n_layers_old, pos + raw_old + 4).astype(np.int64)
                     heads.append((pos, count, sizes))
                     starts[j] = first
@@ -295,7 +330,7 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
                     first += count
                     pos += size
                 if first > n:
-                    raise ValueError("the chunks hold more points than the header says")
+                    raise NotPatchable("the chunks hold more points than the header says")
                 m = np.maximum(ends - starts - 1, 0)
                 cap = 3 * m + 16
                 flat = np.zeros(len(batch) * (nbytes + 1) + 1, np.int64)
@@ -342,11 +377,13 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
                     monitor.report(min(b0 + len(batch), n_chunks) / max(n_chunks, 1))
                     monitor.check()
             if first != n:
-                raise ValueError("the chunks hold fewer points than the header says")
+                raise NotPatchable("the chunks hold fewer points than the header says")
             table_at = fh.tell()
             chunk_table = io.BytesIO()
             lazrs.write_chunk_table(chunk_table, new_table, lazrs.LazVlr(record))
             fh.write(chunk_table.getvalue())
+            hdr.number_of_evlrs = src.n_evlrs
+            hdr.start_of_first_evlr = 0
             if src.n_evlrs:
                 evlr_at = fh.tell()
                 fh.write(view[src.evlr_start:src.file_size])

@@ -205,3 +205,120 @@ def test_csfground_uses_the_layer_copy(tmp_path, run_alg, monkeypatch):
     assert calls == [1]
     assert res["GROUND_COUNT"] == res2["GROUND_COUNT"]
     assert open(tmp_path / "fast.laz", "rb").read() == open(tmp_path / "slow.laz", "rb").read()
+
+
+def _rechunk(src, dst, fixed=None, variable=None, trailing_empty=False):
+    """Re-compress ``src`` with another fixed chunk size or with variable chunks (point counts)."""
+    import struct
+
+    import laspy
+    import lazrs
+
+    data = open(src, "rb").read()
+    header_size, offset, n_vlrs = struct.unpack_from("<HIL", data, 94)
+    evlr_start, n_evlrs = struct.unpack_from("<QL", data, 235)
+    las = laspy.read(src)
+    vlr = lazrs.LazVlr.new_for_compression(data[104] & 0x3F, las.point_format.num_extra_bytes,
+                                           variable is not None)
+    record = bytearray(vlr.record_data())
+    if fixed is not None:
+        struct.pack_into("<I", record, 12, fixed)
+        vlr = lazrs.LazVlr(bytes(record))
+    block = bytearray(data[:offset])
+    pos = header_size
+    for _ in range(n_vlrs):
+        user = bytes(block[pos + 2:pos + 18]).split(b"\0", 1)[0]
+        rid, rlen = struct.unpack_from("<HH", block, pos + 18)
+        if user == b"laszip encoded" and rid == 22204:
+            block[pos + 54:pos + 54 + rlen] = record
+        pos += 54 + rlen
+    raw = las.points.array.tobytes()
+    size = las.points.array.dtype.itemsize
+    with open(dst, "wb") as fh:
+        fh.write(block)
+        comp = lazrs.LasZipCompressor(fh, vlr)
+        comp.reserve_offset_to_chunk_table()
+        if variable is None:
+            comp.compress_many(raw)
+        else:
+            s = 0
+            for c in variable:
+                comp.compress_many(raw[s * size:(s + c) * size])
+                s += c
+                if s < len(las.points) or trailing_empty:
+                    comp.finish_current_chunk()
+        comp.done()
+        if n_evlrs:
+            at = fh.tell()
+            fh.write(data[evlr_start:])
+            fh.seek(235)
+            fh.write(struct.pack("<Q", at))
+    return str(dst)
+
+
+def _same_values(a, b):
+    import laspy
+
+    la, lb = laspy.read(a), laspy.read(b)
+    assert list(la.point_format.dimension_names) == list(lb.point_format.dimension_names)
+    for dim in la.point_format.dimension_names:
+        np.testing.assert_array_equal(np.asarray(la[dim]), np.asarray(lb[dim]), err_msg=dim)
+    assert np.allclose(la.header.mins, lb.header.mins) and np.allclose(la.header.maxs, lb.header.maxs)
+    assert list(la.header.number_of_points_by_return) == list(lb.header.number_of_points_by_return)
+
+
+@pytest.mark.parametrize("layout", ["fixed 1000", "fixed 1", "variable", "trailing empty chunk"])
+def test_other_chunk_layouts(tmp_path, layout):
+    """Small fixed chunks and variable chunks are copied too; an empty chunk falls back."""
+    base = _cloud_file(tmp_path, fmt=7, n=3001, name="base.laz")
+    kw = {"fixed 1000": dict(fixed=1000), "fixed 1": dict(fixed=1),
+          "variable": dict(variable=[7, 1, 2000, 993]),
+          "trailing empty chunk": dict(variable=[1500, 1501], trailing_empty=True)}[layout]
+    inp = _rechunk(base, tmp_path / "in.laz", **kw)
+    if layout != "trailing empty chunk":
+        a, b = _both(inp, tmp_path)
+    else:
+        part = _lasio.read_cloud(inp, output=str(tmp_path / "b.laz"))
+        full = _lasio.read_cloud(inp)
+        _classify(part)
+        _classify(full)
+        a, b = str(tmp_path / "a.laz"), str(tmp_path / "b.laz")
+        _lasio.write_cloud(full, a)
+        _lasio.write_cloud(part, b)
+        assert not part.partial                   # fell back on the full writer
+    _same_values(a, b)
+
+
+def test_empty_cloud_and_standard_float_dimension(tmp_path):
+    """No points, and a float32 *standard* dimension: the full writer, same values."""
+    import laspy
+
+    h = laspy.LasHeader(point_format=6, version="1.4")
+    laspy.LasData(h).write(str(tmp_path / "empty.laz"))
+    cloud = _lasio.read_cloud(str(tmp_path / "empty.laz"), output=str(tmp_path / "e.laz"))
+    cloud.set_extra_dimension(HAG, np.zeros(0, np.float32))
+    _lasio.write_cloud(cloud, str(tmp_path / "e.laz"))
+    assert laspy.read(str(tmp_path / "e.laz")).header.point_count == 0
+
+    inp = _cloud_file(tmp_path, fmt=9, n=5000, extra=False, name="f9.laz")
+    values = np.linspace(-1, 1, 5000).astype(np.float32)
+    outs = []
+    for output in (None, str(tmp_path / "p.laz")):
+        cloud = _lasio.read_cloud(inp, output=output)
+        cloud.set_extra_dimension("return_point_wave_location", values)
+        path = str(tmp_path / ("full.laz" if output is None else "p.laz"))
+        _lasio.write_cloud(cloud, path)
+        outs.append(path)
+    _same_values(*outs)
+    np.testing.assert_array_equal(laspy.read(outs[1]).return_point_wave_location, values)
+
+
+def test_stale_header_bounds_are_recomputed_as_laspy_does(tmp_path):
+    import struct
+
+    inp = _cloud_file(tmp_path, fmt=7, n=5000)
+    data = bytearray(open(inp, "rb").read())
+    struct.pack_into("<d", data, 179, 1e7)                 # max x, far off
+    open(inp, "wb").write(bytes(data))
+    a, b = _both(inp, tmp_path)
+    assert open(a, "rb").read() == open(b, "rb").read()
