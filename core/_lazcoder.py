@@ -62,6 +62,31 @@ def _model_init(k, dist, cnt, state, nsym):
     state[k, 2] = (nsym + 6) >> 1
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _carry(out, pos):
+    """Add the carry into the bytes already out."""
+    p = pos - 1
+    while p >= 0 and out[p] == 0xFF:
+        out[p] = 0
+        p -= 1
+    if p >= 0:
+        out[p] += 1
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _renormalise(out, pos, base, length):
+    """Output top bytes until the interval is wide again: ``(pos, base, length)``, pos -1 when full."""
+    while True:
+        if pos >= out.shape[0]:
+            return -1, base, length
+        out[pos] = (base >> 24) & 0xFF
+        pos += 1
+        base = (base << 8) & _MASK
+        length <<= 8
+        if length >= _MIN_LENGTH:
+            return pos, base, length
+
+
 @nb.njit(cache=True, nogil=True)
 def _encode(sym, mdl, nmodels, nsym, out):
     """Encode symbols ``sym`` with models ``mdl`` into ``out``; returns the byte count.
@@ -73,7 +98,6 @@ def _encode(sym, mdl, nmodels, nsym, out):
     cnt = np.zeros((nmodels, nsym), np.int64)
     state = np.zeros((nmodels, 3), np.int64)
     ready = np.zeros(nmodels, np.bool_)
-    cap = out.shape[0]
     base = 0
     length = _MAX_LENGTH
     pos = 0
@@ -94,23 +118,12 @@ def _encode(sym, mdl, nmodels, nsym, out):
             x = dist[k, s] * length
             base = (base + x) & _MASK
             length = dist[k, s + 1] * length - x
-        if init_base > base:                      # carry into the bytes already out
-            p = pos - 1
-            while p >= 0 and out[p] == 0xFF:
-                out[p] = 0
-                p -= 1
-            if p >= 0:
-                out[p] += 1
+        if init_base > base:
+            _carry(out, pos)
         if length < _MIN_LENGTH:
-            while True:
-                if pos >= cap:
-                    return -1
-                out[pos] = (base >> 24) & 0xFF
-                pos += 1
-                base = (base << 8) & _MASK
-                length <<= 8
-                if length >= _MIN_LENGTH:
-                    break
+            pos, base, length = _renormalise(out, pos, base, length)
+            if pos < 0:
+                return -1
         cnt[k, s] += 1
         state[k, 2] -= 1
         if state[k, 2] == 0:
@@ -126,23 +139,10 @@ def _encode(sym, mdl, nmodels, nsym, out):
         length = _MIN_LENGTH >> 9
         another = False
     if init_base > base:
-        p = pos - 1
-        while p >= 0 and out[p] == 0xFF:
-            out[p] = 0
-            p -= 1
-        if p >= 0:
-            out[p] += 1
-    while True:
-        if pos >= cap:
-            return -1
-        out[pos] = (base >> 24) & 0xFF
-        pos += 1
-        base = (base << 8) & _MASK
-        length <<= 8
-        if length >= _MIN_LENGTH:
-            break
+        _carry(out, pos)
+    pos, base, length = _renormalise(out, pos, base, length)
     tail = 3 if another else 2
-    if pos + tail > cap:
+    if pos < 0 or pos + tail > out.shape[0]:
         return -1
     for _ in range(tail):
         out[pos] = 0
@@ -151,58 +151,55 @@ def _encode(sym, mdl, nmodels, nsym, out):
 
 
 @nb.njit(cache=True, nogil=True)
-def _class_symbols(cls, ch, rn, nr, s, e, sym, mdl):
-    """Symbols and models of the classification layer of points ``s+1 .. e-1``.
+def _channel_previous(vals, ch, s, e, prev):
+    """``prev[i - s - 1]``: what the coder compares point ``i`` of ``s+1 .. e-1`` with.
 
-    The context of a point is the last class of its scanner channel (or of
-    the point before, when the channel is new in the chunk) and whether it
-    is a single return.  Returns whether any class differs from that last
-    class (otherwise the layer is left empty).
+    The last value of the point's scanner channel in the chunk, or, when the
+    channel is new in the chunk, the value of the point before (the LAZ 1.4
+    coders start a new channel's context from the current one's last point).
     """
     last = np.zeros(4, np.int64)
     used = np.zeros(4, np.bool_)
-    c0 = ch[s]
-    used[c0] = True
-    last[c0] = cls[s]
-    changed = False
+    used[ch[s]] = True
+    last[ch[s]] = vals[s]
     for i in range(s + 1, e):
         c = ch[i]
         if not used[c]:
             used[c] = True
-            last[c] = cls[i - 1]
-        lc = last[c]
-        r = rn[i]
-        n = nr[i]
-        single = (r == 1) and (r >= n)
+            last[c] = vals[i - 1]
+        prev[i - s - 1] = last[c]
+        last[c] = vals[i]
+
+
+@nb.njit(cache=True, nogil=True)
+def _class_symbols(cls, ch, rn, nr, s, e, prev, sym, mdl):
+    """Symbols and models of the classification layer of points ``s+1 .. e-1``.
+
+    The model of a point is chosen by its channel, the class it is compared
+    with (:func:`_channel_previous`) and whether it is a single return.
+    Returns whether any class differs from that one (else the layer is empty).
+    """
+    _channel_previous(cls, ch, s, e, prev)
+    changed = False
+    for i in range(s + 1, e):
+        lc = prev[i - s - 1]
+        single = (rn[i] == 1) and (rn[i] >= nr[i])
         sym[i - s - 1] = cls[i]
-        mdl[i - s - 1] = c * 64 + ((lc & 0x1F) << 1) + (1 if single else 0)
-        if cls[i] != lc:
-            changed = True
-        last[c] = cls[i]
+        mdl[i - s - 1] = ch[i] * 64 + ((lc & 0x1F) << 1) + (1 if single else 0)
+        changed |= cls[i] != lc
     return changed
 
 
 @nb.njit(cache=True, nogil=True)
-def _byte_symbols(col, ch, s, e, sym, mdl):
-    """Symbols (difference to the last byte of the same channel) of one extra-bytes layer."""
-    last = np.zeros(4, np.int64)
-    used = np.zeros(4, np.bool_)
-    c0 = ch[s]
-    used[c0] = True
-    last[c0] = col[s]
+def _byte_symbols(col, ch, s, e, prev, sym, mdl):
+    """Symbols (difference to the byte compared with) and models (channel) of one extra-bytes layer."""
+    _channel_previous(col, ch, s, e, prev)
     changed = False
     for i in range(s + 1, e):
-        c = ch[i]
-        if not used[c]:
-            used[c] = True
-            last[c] = col[i - 1]
-        v = np.int64(col[i])
-        d = (v - last[c]) & 0xFF
+        d = (np.int64(col[i]) - prev[i - s - 1]) & 0xFF
         sym[i - s - 1] = d
-        mdl[i - s - 1] = c
-        if d != 0:
-            changed = True
-            last[c] = v
+        mdl[i - s - 1] = ch[i]
+        changed |= d != 0
     return changed
 
 
@@ -234,13 +231,14 @@ def encode_chunks(starts, ends, cls, ch, rn, nr, extra, out, offsets, sizes):
         m = max(e - s - 1, 0)
         sym = np.empty(m, np.int64)
         mdl = np.empty(m, np.int64)
-        changed = _class_symbols(cls, ch, rn, nr, s, e, sym, mdl)
+        prev = np.empty(m, np.int64)
+        changed = _class_symbols(cls, ch, rn, nr, s, e, prev, sym, mdl)
         if changed:
             sizes[c, 0] = _encode(sym, mdl, 256, 256, out[offsets[c, 0]:offsets[c, 1]])
         else:
             sizes[c, 0] = 0
         for j in range(nb_):
-            changed = _byte_symbols(extra[:, j], ch, s, e, sym, mdl)
+            changed = _byte_symbols(extra[:, j], ch, s, e, prev, sym, mdl)
             if changed:
                 sizes[c, j + 1] = _encode(sym, mdl, 4, 256, out[offsets[c, j + 1]:offsets[c, j + 2]])
             else:
