@@ -225,104 +225,104 @@
         <translation>Boden klassifizieren (Tuchsimulation)</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="91"/>
+        <location filename="../algorithms/csf_ground.py" line="94"/>
         <source>Input point cloud</source>
         <translation>Eingabe-Punktwolke</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="92"/>
+        <location filename="../algorithms/csf_ground.py" line="95"/>
         <source>Scene</source>
         <translation>Szene</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="92"/>
+        <location filename="../algorithms/csf_ground.py" line="95"/>
         <source>Steep slope</source>
         <translation>Steilhang</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="92"/>
+        <location filename="../algorithms/csf_ground.py" line="95"/>
         <source>Relief</source>
         <translation>Relief</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="92"/>
+        <location filename="../algorithms/csf_ground.py" line="95"/>
         <source>Flat</source>
         <translation>Flach</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="96"/>
+        <location filename="../algorithms/csf_ground.py" line="99"/>
         <source>Cloth resolution (m)</source>
         <translation>Tuchauflösung (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="99"/>
+        <location filename="../algorithms/csf_ground.py" line="102"/>
         <source>Classification threshold (m)</source>
         <translation>Klassifizierungsschwellenwert (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="102"/>
+        <location filename="../algorithms/csf_ground.py" line="105"/>
         <source>Maximum iterations</source>
         <translation>Maximale Iterationen</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="105"/>
+        <location filename="../algorithms/csf_ground.py" line="108"/>
         <source>Time step</source>
         <translation>Zeitschritt</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="108"/>
+        <location filename="../algorithms/csf_ground.py" line="111"/>
         <source>Slope smoothing</source>
         <translation>Hangglättung</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="110"/>
+        <location filename="../algorithms/csf_ground.py" line="113"/>
         <source>Classified point cloud</source>
         <translation>Klassifizierte Punktwolke</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="159"/>
+        <location filename="../algorithms/csf_ground.py" line="163"/>
         <source>Cloth surface (DTM)</source>
         <translation>Tuchoberfläche (DGM)</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="114"/>
+        <location filename="../algorithms/csf_ground.py" line="117"/>
         <source>Ground points</source>
         <translation>Bodenpunkte</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="115"/>
+        <location filename="../algorithms/csf_ground.py" line="118"/>
         <source>Off-ground points</source>
         <translation>Nicht-Bodenpunkte</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="125"/>
+        <location filename="../algorithms/csf_ground.py" line="128"/>
         <source>The DTM output must be a different file from the clouds.</source>
         <translation>Die DGM-Ausgabe muss eine andere Datei als die Punktwolken sein.</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="137"/>
+        <location filename="../algorithms/csf_ground.py" line="141"/>
         <source>Reading {0}</source>
         <translation>Lese {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="140"/>
+        <location filename="../algorithms/csf_ground.py" line="144"/>
         <source>The input has no CRS; the outputs will have none either. Assign one in the LAS header (e.g. with PDAL or CloudCompare) to georeference them.</source>
         <translation>Die Eingabe hat kein KBS, daher haben auch die Ausgaben keines. Weisen Sie im LAS-Header eines zu (z. B. mit PDAL oder CloudCompare), um sie zu georeferenzieren.</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="148"/>
+        <location filename="../algorithms/csf_ground.py" line="152"/>
         <source>{0} ground and {1} off-ground points ({2} left out as noise or withheld); {3} iterations.</source>
         <translation>{0} Boden- und {1} Nicht-Bodenpunkte ({2} als Rauschen oder zurückgehalten ausgelassen); {3} Iterationen.</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="153"/>
+        <location filename="../algorithms/csf_ground.py" line="157"/>
         <source>Writing {0}</source>
         <translation>Schreibe {0}</translation>
     </message>
     <message>
         <location filename="../.build/i18n/strings.py" line="13"/>
-        <source>&lt;p&gt;Separates ground from off-ground points with the Cloth Simulation Filter (CSF): the cloud is turned upside down and a simulated cloth is dropped onto it. Where the cloth comes to rest it follows the terrain; points close to the cloth are ground (class 2), all others off-ground (class 1). Every point also gets its signed height above the cloth in the float32 extra dimension &lt;b&gt;HeightAboveGround&lt;/b&gt; (m), which &lt;i&gt;Filter points by height above ground&lt;/i&gt; and the orchard map use.&lt;/p&gt;&lt;h3&gt;Parameters&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Input point cloud&lt;/dt&gt;&lt;dd&gt;A .las or .laz file (LAS 1.0-1.4, any point format). Points classified as noise (7, 18) or flagged withheld are left out of the simulation and keep their class.&lt;/dd&gt;&lt;dt&gt;Scene&lt;/dt&gt;&lt;dd&gt;The cloth&apos;s rigidness. &lt;i&gt;Steep slope&lt;/i&gt; (soft cloth) follows steep terrain and terraces; &lt;i&gt;Relief&lt;/i&gt; (default) suits gently undulating orchards and plantations; &lt;i&gt;Flat&lt;/i&gt; (stiff cloth) suits flat fields and bridges the dense canopy of hedgerows best. Same as in CloudCompare.&lt;/dd&gt;&lt;dt&gt;Cloth resolution (m, default 2.0)&lt;/dt&gt;&lt;dd&gt;Spacing of the cloth&apos;s particles. It must be larger than the largest gap in the ground below off-ground objects: about the width of a bush row or a crown. Smaller values follow small terrain detail but let the cloth sag into bushes; 0.5 m suits a second, fine pass after removing tall objects.&lt;/dd&gt;&lt;dt&gt;Classification threshold (m, default 0.5)&lt;/dt&gt;&lt;dd&gt;Points within this distance of the cloth are ground. Use 0.1-0.3 m for dense, precise photogrammetric or lidar clouds of short vegetation, 0.5 m for noisy clouds.&lt;/dd&gt;&lt;dt&gt;Maximum iterations (default 500)&lt;/dt&gt;&lt;dd&gt;The simulation stops earlier once the cloth moves less than 5 mm.&lt;/dd&gt;&lt;dt&gt;Time step (advanced, default 0.65)&lt;/dt&gt;&lt;dd&gt;Gravity step of the simulation; rarely changed.&lt;/dd&gt;&lt;dt&gt;Slope smoothing (default off)&lt;/dt&gt;&lt;dd&gt;After the simulation, pulls large unsettled parts of the cloth onto the terrain where it is continuous (steep slopes, embankments). Turn it on for steep terrain.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Outputs&lt;/h3&gt;&lt;p&gt;The classified point cloud (every point, in the same order, with every other dimension, VLR and the CRS unchanged), optionally the cloth surface as a GeoTIFF DTM at the cloth resolution, and the numbers of ground and off-ground points.&lt;/p&gt;&lt;h3&gt;Photogrammetry and lidar&lt;/h3&gt;&lt;p&gt;UAV photogrammetric clouds have no ground under dense canopy: keep the cloth resolution larger than the widest canopy. Lidar clouds with ground returns under trees allow finer cloths.&lt;/p&gt;&lt;p&gt;Reference: Zhang, W. et al. (2016), An easy-to-use airborne LiDAR data filtering method based on cloth simulation, Remote Sensing 8(6), 501. Grove&apos;s implementation follows the official CSF library step by step, in its sequential order, and gives the library&apos;s labels; unlike the library on several threads it is deterministic.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Trennt Boden- von Nicht-Bodenpunkten mit dem Cloth Simulation Filter (CSF, Tuchsimulation): Die Punktwolke wird auf den Kopf gestellt, und ein simuliertes Tuch wird auf sie fallen gelassen. Wo das Tuch zur Ruhe kommt, folgt es dem Gelände; Punkte nahe am Tuch sind Boden (Klasse 2), alle anderen Nicht-Boden (Klasse 1). Jeder Punkt erhält außerdem seine vorzeichenbehaftete Höhe über dem Tuch in der float32-Zusatzdimension &lt;b&gt;HeightAboveGround&lt;/b&gt; (m), die &lt;i&gt;Punkte nach Höhe über Grund filtern&lt;/i&gt; und die Obstanlagenkarte verwenden.&lt;/p&gt;&lt;h3&gt;Parameter&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Eingabe-Punktwolke&lt;/dt&gt;&lt;dd&gt;Eine .las- oder .laz-Datei (LAS 1.0-1.4, beliebiges Punktformat). Als Rauschen (7, 18) klassifizierte oder als zurückgehalten (withheld) markierte Punkte werden aus der Simulation ausgelassen und behalten ihre Klasse.&lt;/dd&gt;&lt;dt&gt;Szene&lt;/dt&gt;&lt;dd&gt;Die Steifigkeit des Tuchs. &lt;i&gt;Steilhang&lt;/i&gt; (weiches Tuch) folgt steilem Gelände und Terrassen; &lt;i&gt;Relief&lt;/i&gt; (Standard) eignet sich für sanft gewellte Obstanlagen und Plantagen; &lt;i&gt;Flach&lt;/i&gt; (steifes Tuch) eignet sich für ebene Felder und überbrückt das dichte Kronendach von Hecken am besten. Wie in CloudCompare.&lt;/dd&gt;&lt;dt&gt;Tuchauflösung (m, Standard 2.0)&lt;/dt&gt;&lt;dd&gt;Abstand der Partikel des Tuchs. Er muss größer sein als die größte Lücke im Boden unter Nicht-Boden-Objekten: etwa die Breite einer Buschreihe oder einer Krone. Kleinere Werte folgen kleinen Geländedetails, lassen das Tuch aber in Büsche durchhängen; 0.5 m eignet sich für einen zweiten, feinen Durchgang nach dem Entfernen hoher Objekte.&lt;/dd&gt;&lt;dt&gt;Klassifizierungsschwellenwert (m, Standard 0.5)&lt;/dt&gt;&lt;dd&gt;Punkte innerhalb dieses Abstands vom Tuch sind Boden. Verwenden Sie 0.1-0.3 m für dichte, präzise photogrammetrische oder Lidar-Punktwolken niedriger Vegetation, 0.5 m für verrauschte Punktwolken.&lt;/dd&gt;&lt;dt&gt;Maximale Iterationen (Standard 500)&lt;/dt&gt;&lt;dd&gt;Die Simulation endet früher, sobald sich das Tuch um weniger als 5 mm bewegt.&lt;/dd&gt;&lt;dt&gt;Zeitschritt (erweitert, Standard 0.65)&lt;/dt&gt;&lt;dd&gt;Schwerkraftschritt der Simulation; wird selten geändert.&lt;/dd&gt;&lt;dt&gt;Hangglättung (Standard aus)&lt;/dt&gt;&lt;dd&gt;Zieht nach der Simulation große, nicht zur Ruhe gekommene Teile des Tuchs auf das Gelände, wo dieses stetig ist (Steilhänge, Böschungen). Schalten Sie sie für steiles Gelände ein.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Ausgaben&lt;/h3&gt;&lt;p&gt;Die klassifizierte Punktwolke (jeder Punkt in derselben Reihenfolge, mit allen anderen Dimensionen, VLR und dem KBS unverändert), optional die Tuchoberfläche als GeoTIFF-DGM in der Tuchauflösung sowie die Anzahl der Boden- und Nicht-Bodenpunkte.&lt;/p&gt;&lt;h3&gt;Photogrammetrie und Lidar&lt;/h3&gt;&lt;p&gt;Photogrammetrische UAV-Punktwolken haben unter dichtem Kronendach keinen Boden: Halten Sie die Tuchauflösung größer als das breiteste Kronendach. Lidar-Punktwolken mit Bodenechos unter Bäumen erlauben feinere Tücher.&lt;/p&gt;&lt;p&gt;Literatur: Zhang, W. et al. (2016), An easy-to-use airborne LiDAR data filtering method based on cloth simulation, Remote Sensing 8(6), 501. Groves Implementierung folgt der offiziellen CSF-Bibliothek Schritt für Schritt, in deren sequenzieller Reihenfolge, und liefert dieselben Labels wie die Bibliothek; anders als die Bibliothek mit mehreren Threads ist sie deterministisch.&lt;/p&gt;</translation>
+        <source>&lt;p&gt;Separates ground from off-ground points with the Cloth Simulation Filter (CSF): the cloud is turned upside down and a simulated cloth is dropped onto it. Where the cloth comes to rest it follows the terrain; points close to the cloth are ground (class 2), all others off-ground (class 1). Every point also gets its signed height above the cloth in the float32 extra dimension &lt;b&gt;HeightAboveGround&lt;/b&gt; (m), which &lt;i&gt;Filter points by height above ground&lt;/i&gt; and the orchard map use.&lt;/p&gt;&lt;h3&gt;Parameters&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Input point cloud&lt;/dt&gt;&lt;dd&gt;A .las or .laz file (LAS 1.0-1.4, any point format). Points classified as noise (7, 18) or flagged withheld are left out of the simulation and keep their class.&lt;/dd&gt;&lt;dt&gt;Scene&lt;/dt&gt;&lt;dd&gt;The cloth&apos;s rigidness. &lt;i&gt;Steep slope&lt;/i&gt; (soft cloth) follows steep terrain and terraces; &lt;i&gt;Relief&lt;/i&gt; (default) suits gently undulating orchards and plantations; &lt;i&gt;Flat&lt;/i&gt; (stiff cloth) suits flat fields and bridges the dense canopy of hedgerows best. Same as in CloudCompare.&lt;/dd&gt;&lt;dt&gt;Cloth resolution (m, default 2.0)&lt;/dt&gt;&lt;dd&gt;Spacing of the cloth&apos;s particles. It must be larger than the largest gap in the ground below off-ground objects: about the width of a bush row or a crown. Smaller values follow small terrain detail but let the cloth sag into bushes; 0.5 m suits a second, fine pass after removing tall objects.&lt;/dd&gt;&lt;dt&gt;Classification threshold (m, default 0.5)&lt;/dt&gt;&lt;dd&gt;Points within this distance of the cloth are ground. Use 0.1-0.3 m for dense, precise photogrammetric or lidar clouds of short vegetation, 0.5 m for noisy clouds.&lt;/dd&gt;&lt;dt&gt;Maximum iterations (default 500)&lt;/dt&gt;&lt;dd&gt;The simulation stops earlier once the cloth moves less than 5 mm.&lt;/dd&gt;&lt;dt&gt;Time step (advanced, default 0.65)&lt;/dt&gt;&lt;dd&gt;Gravity step of the simulation; rarely changed.&lt;/dd&gt;&lt;dt&gt;Slope smoothing (default off)&lt;/dt&gt;&lt;dd&gt;After the simulation, pulls large unsettled parts of the cloth onto the terrain where it is continuous (steep slopes, embankments). Turn it on for steep terrain.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Outputs&lt;/h3&gt;&lt;p&gt;The classified point cloud (every point, in the same order, with every other dimension, VLR and the CRS unchanged), optionally the cloth surface as a GeoTIFF DTM at the cloth resolution, and the numbers of ground and off-ground points. A LAS 1.4 .laz input (point formats 6-10) written as .laz is not compressed again: only the classification and HeightAboveGround are encoded, and every other field is copied from the input as it is, which makes writing several times faster (with numba installed).&lt;/p&gt;&lt;h3&gt;Photogrammetry and lidar&lt;/h3&gt;&lt;p&gt;UAV photogrammetric clouds have no ground under dense canopy: keep the cloth resolution larger than the widest canopy. Lidar clouds with ground returns under trees allow finer cloths.&lt;/p&gt;&lt;p&gt;Reference: Zhang, W. et al. (2016), An easy-to-use airborne LiDAR data filtering method based on cloth simulation, Remote Sensing 8(6), 501. Grove&apos;s implementation follows the official CSF library step by step, in its sequential order, and gives the library&apos;s labels; unlike the library on several threads it is deterministic.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Trennt Boden- von Nicht-Bodenpunkten mit dem Cloth Simulation Filter (CSF, Tuchsimulation): Die Punktwolke wird auf den Kopf gestellt, und ein simuliertes Tuch wird auf sie fallen gelassen. Wo das Tuch zur Ruhe kommt, folgt es dem Gelände; Punkte nahe am Tuch sind Boden (Klasse 2), alle anderen Nicht-Boden (Klasse 1). Jeder Punkt erhält außerdem seine vorzeichenbehaftete Höhe über dem Tuch in der float32-Zusatzdimension &lt;b&gt;HeightAboveGround&lt;/b&gt; (m), die &lt;i&gt;Punkte nach Höhe über Grund filtern&lt;/i&gt; und die Obstanlagenkarte verwenden.&lt;/p&gt;&lt;h3&gt;Parameter&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Eingabe-Punktwolke&lt;/dt&gt;&lt;dd&gt;Eine .las- oder .laz-Datei (LAS 1.0-1.4, beliebiges Punktformat). Als Rauschen (7, 18) klassifizierte oder als zurückgehalten (withheld) markierte Punkte werden aus der Simulation ausgelassen und behalten ihre Klasse.&lt;/dd&gt;&lt;dt&gt;Szene&lt;/dt&gt;&lt;dd&gt;Die Steifigkeit des Tuchs. &lt;i&gt;Steilhang&lt;/i&gt; (weiches Tuch) folgt steilem Gelände und Terrassen; &lt;i&gt;Relief&lt;/i&gt; (Standard) eignet sich für sanft gewellte Obstanlagen und Plantagen; &lt;i&gt;Flach&lt;/i&gt; (steifes Tuch) eignet sich für ebene Felder und überbrückt das dichte Kronendach von Hecken am besten. Wie in CloudCompare.&lt;/dd&gt;&lt;dt&gt;Tuchauflösung (m, Standard 2.0)&lt;/dt&gt;&lt;dd&gt;Abstand der Partikel des Tuchs. Er muss größer sein als die größte Lücke im Boden unter Nicht-Boden-Objekten: etwa die Breite einer Buschreihe oder einer Krone. Kleinere Werte folgen kleinen Geländedetails, lassen das Tuch aber in Büsche durchhängen; 0.5 m eignet sich für einen zweiten, feinen Durchgang nach dem Entfernen hoher Objekte.&lt;/dd&gt;&lt;dt&gt;Klassifizierungsschwellenwert (m, Standard 0.5)&lt;/dt&gt;&lt;dd&gt;Punkte innerhalb dieses Abstands vom Tuch sind Boden. Verwenden Sie 0.1-0.3 m für dichte, präzise photogrammetrische oder Lidar-Punktwolken niedriger Vegetation, 0.5 m für verrauschte Punktwolken.&lt;/dd&gt;&lt;dt&gt;Maximale Iterationen (Standard 500)&lt;/dt&gt;&lt;dd&gt;Die Simulation endet früher, sobald sich das Tuch um weniger als 5 mm bewegt.&lt;/dd&gt;&lt;dt&gt;Zeitschritt (erweitert, Standard 0.65)&lt;/dt&gt;&lt;dd&gt;Schwerkraftschritt der Simulation; wird selten geändert.&lt;/dd&gt;&lt;dt&gt;Hangglättung (Standard aus)&lt;/dt&gt;&lt;dd&gt;Zieht nach der Simulation große, nicht zur Ruhe gekommene Teile des Tuchs auf das Gelände, wo dieses stetig ist (Steilhänge, Böschungen). Schalten Sie sie für steiles Gelände ein.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Ausgaben&lt;/h3&gt;&lt;p&gt;Die klassifizierte Punktwolke (jeder Punkt in derselben Reihenfolge, mit allen anderen Dimensionen, VLR und dem KBS unverändert), optional die Tuchoberfläche als GeoTIFF-DGM in der Tuchauflösung sowie die Anzahl der Boden- und Nicht-Bodenpunkte. Eine LAS-1.4-.laz-Eingabe (Punktformate 6-10), die als .laz geschrieben wird, wird nicht neu komprimiert: Nur die Klassifizierung und HeightAboveGround werden kodiert, alle anderen Felder werden unverändert aus der Eingabe übernommen. Das macht das Schreiben um ein Mehrfaches schneller (mit installiertem numba).&lt;/p&gt;&lt;h3&gt;Photogrammetrie und Lidar&lt;/h3&gt;&lt;p&gt;Photogrammetrische UAV-Punktwolken haben unter dichtem Kronendach keinen Boden: Halten Sie die Tuchauflösung größer als das breiteste Kronendach. Lidar-Punktwolken mit Bodenechos unter Bäumen erlauben feinere Tücher.&lt;/p&gt;&lt;p&gt;Literatur: Zhang, W. et al. (2016), An easy-to-use airborne LiDAR data filtering method based on cloth simulation, Remote Sensing 8(6), 501. Groves Implementierung folgt der offiziellen CSF-Bibliothek Schritt für Schritt, in deren sequenzieller Reihenfolge, und liefert dieselben Labels wie die Bibliothek; anders als die Bibliothek mit mehreren Threads ist sie deterministisch.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -544,7 +544,7 @@ Then restart QGIS.</source>
 Starten Sie QGIS danach neu.</translation>
     </message>
     <message>
-        <location filename="../algorithms/csf_ground.py" line="182"/>
+        <location filename="../algorithms/csf_ground.py" line="186"/>
         <source>Every point is classified as noise (7, 18) or withheld, so there is nothing to classify. Reset the classification of the cloud first.</source>
         <translation>Jeder Punkt ist als Rauschen (7, 18) klassifiziert oder zurückgehalten, daher gibt es nichts zu klassifizieren. Setzen Sie zuerst die Klassifizierung der Punktwolke zurück.</translation>
     </message>
@@ -928,42 +928,42 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Belegungskarte (Occupancy Grid, Beta-Posterior)</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="228"/>
+        <location filename="../algorithms/occupancy_grid.py" line="229"/>
         <source>Classified point cloud</source>
         <translation>Klassifizierte Punktwolke</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="229"/>
+        <location filename="../algorithms/occupancy_grid.py" line="230"/>
         <source>Cell size (m)</source>
         <translation>Zellengröße (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="231"/>
+        <location filename="../algorithms/occupancy_grid.py" line="232"/>
         <source>Ground classes</source>
         <translation>Bodenklassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="233"/>
+        <location filename="../algorithms/occupancy_grid.py" line="234"/>
         <source>Ignored classes</source>
         <translation>Ignorierte Klassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="236"/>
+        <location filename="../algorithms/occupancy_grid.py" line="237"/>
         <source>Occupancy map</source>
         <translation>Belegungskarte</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="246"/>
+        <location filename="../algorithms/occupancy_grid.py" line="247"/>
         <source>ground classes</source>
         <translation>Bodenklassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="248"/>
+        <location filename="../algorithms/occupancy_grid.py" line="249"/>
         <source>ignored classes</source>
         <translation>Ignorierte Klassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/occupancy_grid.py" line="253"/>
+        <location filename="../algorithms/occupancy_grid.py" line="254"/>
         <source>No ground class was given. Set Ground classes to the code(s) of ground, usually 2.</source>
         <translation>Es wurde keine Bodenklasse angegeben. Setzen Sie Bodenklassen auf den/die Code(s) für Boden, meist 2.</translation>
     </message>
@@ -1066,27 +1066,27 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Nicht-Bodenpunkte (feiner Durchgang)</translation>
     </message>
     <message>
-        <location filename="../algorithms/orchard_map.py" line="194"/>
+        <location filename="../algorithms/orchard_map.py" line="195"/>
         <source>Reading {0}</source>
         <translation>Lese {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/orchard_map.py" line="209"/>
+        <location filename="../algorithms/orchard_map.py" line="210"/>
         <source>The input has no CRS; the outputs will have none either.</source>
         <translation>Die Eingabe hat kein KBS, daher haben auch die Ausgaben keines.</translation>
     </message>
     <message>
-        <location filename="../algorithms/orchard_map.py" line="212"/>
+        <location filename="../algorithms/orchard_map.py" line="213"/>
         <source>Coarse and fine cloth simulations, occupancy counts</source>
         <translation>Grobe und feine Tuchsimulation, Belegungszählung</translation>
     </message>
     <message>
-        <location filename="../algorithms/orchard_map.py" line="219"/>
+        <location filename="../algorithms/orchard_map.py" line="220"/>
         <source>Height filter: {0} kept, {1} below, {2} above. Fine pass: {3} ground, {4} off-ground. Times: coarse {5:.1f} s, fine {6:.1f} s, grid {7:.1f} s.</source>
         <translation>Höhenfilter: {0} behalten, {1} darunter, {2} darüber. Feiner Durchgang: {3} Boden, {4} Nicht-Boden. Zeiten: grob {5:.1f} s, fein {6:.1f} s, Raster {7:.1f} s.</translation>
     </message>
     <message>
-        <location filename="../algorithms/orchard_map.py" line="236"/>
+        <location filename="../algorithms/orchard_map.py" line="237"/>
         <source>Writing {0}</source>
         <translation>Schreibe {0}</translation>
     </message>
