@@ -9,6 +9,8 @@ import os
 
 import numpy as np
 
+from ._jit import kernels
+
 
 def threads() -> int:
     """Worker threads for the per-point stages: the cores, at most two."""
@@ -53,8 +55,6 @@ def bbox(xyz: np.ndarray):
     n = xyz.shape[0]
     if n >= 1 << 17 and xyz.dtype == np.float64 and xyz.ndim == 2 and xyz.shape[1] == 3 \
             and xyz.flags.c_contiguous:
-        from ._jit import kernels
-
         kern = kernels(n)
         if kern is not None:
             part = kern.bounds(xyz, 8)        # one pass over the rows, on both cores

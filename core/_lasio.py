@@ -553,9 +553,7 @@ def _write_layers(cloud: PointCloud, fh, monitor) -> None:
     if len(cloud._pending) > 1:
         raise NotPatchable("more than one new extra dimension")
     las = cloud._las
-    if not len(las.points):
-        raise NotPatchable("no points")
-    rec = las.points.array.view(np.uint8).reshape(len(las.points), -1)
+    rec = las.points.array.view(np.uint8).reshape(-1, las.points.array.dtype.itemsize)
     returns = rec[:, 14]
     channel = (rec[:, 15] >> np.uint8(4)) & np.uint8(3)
     name, (values, description) = next(iter(cloud._pending.items()), (None, (None, "")))

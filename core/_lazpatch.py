@@ -179,6 +179,26 @@ def _new_record(src: LayeredSource, n_extra_new: int) -> bytes:
     return body + b"".join(struct.pack("<HHH", *it) for it in items)
 
 
+def _chunk_parts(view, data_at, sizes, first_raw, count, new_layers):
+    """The pieces of one output chunk: the input's layers, with ``new_layers`` in their places.
+
+    ``sizes`` are the input's layer sizes, its layer bytes start at
+    ``data_at`` in ``view``; ``new_layers`` maps layer index -> new bytes
+    (an index past the input's layers appends a layer).
+    """
+    n_layers = max(len(sizes), max(new_layers) + 1)
+    old_at = np.concatenate([[0], np.cumsum(sizes)]) + data_at
+    layers = []
+    for layer in range(n_layers):
+        if layer in new_layers:
+            layers.append(new_layers[layer])
+        else:
+            layers.append(view[old_at[layer]:old_at[layer + 1]])
+    lengths = [memoryview(b).nbytes for b in layers]
+    return [bytes(first_raw), struct.pack("<I", count),
+            struct.pack(f"<{n_layers}I", *lengths)] + [b for b in layers if len(b)]
+
+
 def rewrite_layers(src: LayeredSource, header, fh, classification, channel, returns,
                    height=None, height_name: str = "HeightAboveGround",
                    height_description: str = "", monitor=None, points=None) -> None:
@@ -226,8 +246,8 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
         raise ValueError("classification has the wrong length")
     if n == 0:
         raise NotPatchable("no points")
-    ch_all = np.asarray(channel)
-    if height is not None and n and int(ch_all.min()) != int(ch_all.max()):
+    ch = np.ascontiguousarray(channel, dtype=np.uint8)
+    if height is not None and int(ch.min()) != int(ch.max()):
         # lazrs and LASzip disagree on the extra-bytes context when points of
         # several scanner channels interleave: leave such files to the full writer
         raise NotPatchable("points of several scanner channels")
@@ -241,17 +261,10 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
     if points is not None:
         from ._lasio import _grow_header
 
-        # bounds and points per return from the points, as laspy's writer
-        # (the extra-bytes statistics of the copied layers stay the input's)
-        eb = hdr.vlrs.get("ExtraBytesVlr")
-        kept = [copy.deepcopy(st) for st in eb[0].extra_bytes_structs] if eb else None
+        # bounds and points per return from the points, as laspy's writer (the
+        # extra-bytes statistics of the copied layers are the input's, see below)
         hdr.partial_reset()
         _grow_header(hdr, points, extra=False, gps=False)
-        if kept is not None:
-            import ctypes
-
-            for st, old in zip(eb[0].extra_bytes_structs, kept):
-                ctypes.memmove(ctypes.addressof(st), ctypes.addressof(old), ctypes.sizeof(st))
         if hdr.point_count != n:      # pragma: no cover - the record is the header's
             raise NotPatchable("the points are not the header's")
     n_old = src.extra_bytes
@@ -274,8 +287,8 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
             hdr.add_extra_dims([laspy.ExtraBytesParams(
                 name=height_name, type=np.float32, description=height_description[:31])])
             hag_at = n_old
-        _keep_descriptors(header, hdr, height_name)
         _grow_extra_bytes_vlr(hdr, height_name, height)
+    _keep_descriptors(header, hdr, height_name if height is not None else None)
     n_new = n_old if (height is None or hag_at < n_old) else n_old + 4
     if hdr.point_format.num_extra_bytes != n_new:
         raise NotPatchable("unexpected extra-bytes layout")
@@ -290,7 +303,6 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
     raw_old = src.raw_size
     n_layers_old = layers_before_bytes + n_old
     cls = np.ascontiguousarray(classification, dtype=np.uint8)
-    ch = np.ascontiguousarray(channel, dtype=np.uint8)
     ret = np.ascontiguousarray(returns, dtype=np.uint8)
     rn = ret & np.uint8(15)
     nr = ret >> np.uint8(4)
@@ -344,35 +356,19 @@ def rewrite_layers(src: LayeredSource, header, fh, classification, channel, retu
                     raise NotPatchable("an encoded layer did not fit its buffer")
                 for j, (cpos, count, sizes) in enumerate(heads):
                     s = int(starts[j])
-                    raw = bytearray(view[cpos:cpos + raw_old])
-                    raw[_CLASS_BYTE] = cls[s]
+                    new_layers = {_CLASS_LAYER: out[offsets[j, 0]:offsets[j, 0] + enc[j, 0]]}
+                    for b in range(nbytes):
+                        lo = offsets[j, b + 1]
+                        new_layers[layers_before_bytes + hag_at + b] = out[lo:lo + enc[j, b + 1]]
+                    first_raw = bytearray(view[cpos:cpos + raw_old])
+                    first_raw[_CLASS_BYTE] = cls[s]
                     if nbytes:
-                        xb = raw_old - n_old + hag_at
-                        raw[xb:xb + 4] = extra[s].tobytes()
-                    new_sizes = list(sizes)
-                    new_sizes[_CLASS_LAYER] = int(enc[j, 0])
-                    if nbytes:
-                        if n_new > n_old:
-                            new_sizes.extend([0, 0, 0, 0])
-                        for b in range(4):
-                            new_sizes[layers_before_bytes + hag_at + b] = int(enc[j, b + 1])
-                    data_at = cpos + raw_old + 4 + 4 * n_layers_old
-                    old_at = np.concatenate([[0], np.cumsum(sizes)]) + data_at
-                    parts = [bytes(raw), struct.pack("<I", count),
-                             struct.pack(f"<{len(new_sizes)}I", *new_sizes)]
-                    for layer, size in enumerate(new_sizes):
-                        if layer == _CLASS_LAYER:
-                            lo = offsets[j, 0]
-                            parts.append(out[lo:lo + size])
-                        elif nbytes and layers_before_bytes + hag_at <= layer < layers_before_bytes + hag_at + 4:
-                            b = layer - layers_before_bytes - hag_at
-                            lo = offsets[j, b + 1]
-                            parts.append(out[lo:lo + size])
-                        elif size:
-                            parts.append(view[old_at[layer]:old_at[layer] + size])
-                    written = sum(len(p) if not isinstance(p, np.ndarray) else p.nbytes for p in parts)
+                        xb = raw_old - n_old + hag_at     # extends the record when the bytes are new
+                        first_raw[xb:xb + 4] = extra[s].tobytes()
+                    parts = _chunk_parts(view, cpos + raw_old + 4 + 4 * n_layers_old, sizes,
+                                         first_raw, count, new_layers)
                     fh.writelines(parts)
-                    new_table.append((count, written))
+                    new_table.append((count, sum(memoryview(p).nbytes for p in parts)))
                 if monitor is not None:
                     monitor.report(min(b0 + len(batch), n_chunks) / max(n_chunks, 1))
                     monitor.check()
