@@ -281,6 +281,11 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
         except MemoryError:
             raise QgsProcessingException(self.tr(
                 "Out of memory. Use a coarser resolution, or split the cloud into tiles."))
+        except OSError as exc:     # a full disk, a file removed or locked while running
+            raise QgsProcessingException(self.tr(
+                "A file could not be read or written ({0}); no output was kept. Check the free "
+                "disk space and the permissions of the input and output folders.").format(
+                    exc.strerror or exc))
 
     def execute(self, parameters, context, feedback):
         """Do the work; return the results dict.  Implemented by subclasses."""

@@ -808,6 +808,11 @@ Starten Sie QGIS danach neu.</translation>
         <source>Crown segments</source>
         <translation>Kronensegmente</translation>
     </message>
+    <message>
+        <location filename="../algorithms/_base.py" line="285"/>
+        <source>A file could not be read or written ({0}); no output was kept. Check the free disk space and the permissions of the input and output folders.</source>
+        <translation>Eine Datei konnte nicht gelesen oder geschrieben werden ({0}); es wurde keine Ausgabe behalten. Prüfen Sie den freien Speicherplatz und die Berechtigungen der Eingabe- und Ausgabeordner.</translation>
+    </message>
 </context>
 <context>
     <name>GroveProvider</name>

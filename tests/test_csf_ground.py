@@ -308,3 +308,22 @@ def test_cancel_stops_quickly_without_output(tmp_path, run_alg):
     assert "cancel" in str(info.value).lower()
     assert "t" in state and time.time() - state["t"] < 1.5
     assert _no_output(tmp_path)
+
+
+def test_full_disk_is_a_clear_message(tmp_path, run_alg, monkeypatch):
+    """An OSError while writing (here: no space left) is a message, not a traceback."""
+    import errno
+
+    import grove.core as core
+
+    xyz, _ = lasfactory.terrain_cloud(500)
+    src = lasfactory.write(lasfactory.make_las(xyz, "1.4", 6), tmp_path / "in.laz")
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(core, "write_cloud", full)
+    msg = _expect_refusal(run_alg, {"INPUT": src, "OUTPUT": str(tmp_path / "out.laz")},
+                          ["No space left on device", "disk space"])
+    assert "OSError" not in msg
+    assert _no_output(tmp_path)
