@@ -34,6 +34,7 @@ import argparse
 import glob
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -303,7 +304,16 @@ def free_bytes():
 
 def size_table(sizes, params=(2.0, 2, 0.5, False), folder=None):
     """Rows of time / memory / agreement for generated orchards of the given sizes."""
+    made = folder is None
     folder = folder or tempfile.mkdtemp(prefix="csf-bench-", dir=OUT if os.path.isdir(OUT) else None)
+    try:
+        return _size_rows(sizes, params, folder)
+    finally:
+        if made:
+            shutil.rmtree(folder, ignore_errors=True)
+
+
+def _size_rows(sizes, params, folder):
     rows = []
     for n in sizes:
         need = n * 24 * 3 + n * 120      # cloud, a copy in each run, the official's own copy

@@ -71,15 +71,14 @@ REACH = 10
 #: coefficients (2 x 16 float64 + 2 float64), indices, a few checkpoints
 BYTES_PER_PARTICLE = 8 * 3 + 1 + 1 + 16 + 256 + 16 + 5 * 17
 
-#: the compiled simulation splits the rows between two threads from this size on
+#: the compiled simulation splits the rows between two threads from this size on;
+#: smaller cloths stay on one, as the second thread's start and the drains
+#: cost about 1 ms per run (24 x 24 particles, 20 iterations: 1.0 ms on one
+#: thread, 1.8 ms on two)
 MIN_SPLIT_ROWS = 24
-MIN_SPLIT_PARTICLES = 20_000
-#: smaller cloths (down to this many particles) go on two threads too once
-#: they have run SPLIT_AFTER iterations on one without stopping: the
-#: two-thread driver costs about 0.1 ms per iteration, which short runs
-#: (most stop within a few dozen iterations) do not win back
-MIN_LATE_SPLIT_PARTICLES = 2_000
-SPLIT_AFTER = 16
+MIN_SPLIT_PARTICLES = 2_000
+#: iterations between two choices of the rows the two threads share
+EPOCH = 32
 
 _DAMPING = 0.01
 _EARLY_STOP = 0.005
@@ -223,25 +222,27 @@ class SequentialCloth:
         rowfree[1] = np.argmax(free, axis=1)
         rowfree[2] = nx - 1 - np.argmax(free[:, ::-1], axis=1)
         off = np.ascontiguousarray(self.off[:, 0])
-        split = threads() > 1 and ny >= MIN_SPLIT_ROWS
-        if split and nx * ny >= MIN_SPLIT_PARTICLES:
+        # the kernels' positions and states carry scratch rows after the grid
+        size, extra = self.state.size, kern.SCRATCH_ROWS * wp
+        self._pbuf = np.zeros(size + extra)
+        self._pbuf[:size] = self.pos
+        self._sbuf = np.zeros(size + extra, dtype=np.int8)
+        self._sbuf[:size] = self.state
+        self.pos, self.state = self._pbuf[:size], self._sbuf[:size]
+        self.nfree = np.empty(size + extra, dtype=np.int8)
+        kern.free_counts(self._sbuf, off, self.nfree)
+        if threads() > 1 and ny >= MIN_SPLIT_ROWS and nx * ny >= MIN_SPLIT_PARTICLES:
             return self._two_threads(kern, n_iter, mon, rowfree, off)
-        late = split and nx * ny >= MIN_LATE_SPLIT_PARTICLES and n_iter > SPLIT_AFTER
         # about 2M particle updates per call between two cancellation checks
         per_call = max(1, min(n_iter, 2_000_000 // max(nx * ny, 1)))
-        if late:
-            per_call = min(per_call, SPLIT_AFTER)
         done = 0
         while done < n_iter:
-            if late and done >= SPLIT_AFTER:
-                # the sweep from this state on two threads gives the same iterations
-                return done + self._two_threads(kern, n_iter - done, mon, rowfree, off,
-                                                base=done)
             if mon is not None:
                 mon.step(done / n_iter)
             k = min(per_call, n_iter - done)
-            ran, status = kern.cloth_iterations(self.pos, self.old, self.state, self.hv, rowfree,
-                                                nx, ny, wp, off, self.acc, self.sgl, self.dbl, k)
+            ran, status = kern.cloth_iterations(self._pbuf, self.old, self._sbuf, self.nfree,
+                                                self.hv, rowfree, nx, ny, wp, off, self.acc,
+                                                self.sgl, self.dbl, k)
             done += ran
             if status == 1:
                 return done
@@ -251,7 +252,7 @@ class SequentialCloth:
             mon.check()
         return n_iter
 
-    def _two_threads(self, kern, n_iter, mon, rowfree, off, base=0):
+    def _two_threads(self, kern, n_iter, mon, rowfree, off):
         """The compiled sweep on two threads, one iteration apart, with the sequential result.
 
         Thread A owns rows ``[0, h)``, thread B rows ``[h, ny)``.  In phase
@@ -266,58 +267,55 @@ class SequentialCloth:
         ``m`` does.  The early stop of iteration ``m-1`` is known at the
         end of phase ``m``, when A has already started iteration ``m``: the
         state saved at the start of the phase is restored and iteration
-        ``m-1`` finished alone.  It may start from any state between two
-        iterations (``base`` iterations already run, for the progress).
+        ``m-1`` finished alone.  The phases run in the compiled
+        :func:`~grove.core._kernels.two_thread_phases`.
+
+        ``h`` shares the work evenly (:func:`~grove.core._kernels.split_row`)
+        and is chosen again every :data:`EPOCH` iterations, as the cloth
+        settles unevenly: the pipeline is then drained (B finishes its
+        iteration alone) and restarted.  The result does not depend on
+        ``h``.
         """
-        from concurrent.futures import ThreadPoolExecutor
-
         ny, nx, wp = self.ny, self.nx, self.wp
-        pos, old, state, hv = self.pos, self.old, self.state, self.hv
+        pos, old, state, nfree, hv = self._pbuf, self.old, self._sbuf, self.nfree, self.hv
         acc, sgl, dbl = self.acc, self.sgl, self.dbl
-        h = (ny + 4) // 2
+        spos, sstate = np.empty_like(self.pos), np.empty_like(self.state)
+        srows = np.empty_like(rowfree)
+        # about 2M particle updates per call between two cancellation checks
+        per_call = max(1, 2_000_000 // max(nx * ny, 1))
 
-        def cv(r0, r1, collide, verlet=True):
-            return kern.collide_verlet_rows(pos, old, state, hv, rowfree, r0, r1, nx, wp, acc,
-                                            collide, verlet)
+        def finish(h):
+            """The rest of an iteration: B's rows, then every collision (no Verlet step)."""
+            kern.sweep_rows(pos, state, nfree, rowfree, h, ny, nx, ny, wp, off, sgl, dbl)
+            return kern.collide_verlet_rows(pos, old, state, nfree, hv, rowfree, 0, ny, nx, wp,
+                                            off, acc, True, False)
 
-        def sweep(r0, r1):
-            kern.sweep_rows(pos, state, rowfree, r0, r1, nx, ny, wp, off, sgl, dbl)
-
-        def thread_b(m):
-            if m > 0:
-                sweep(h, ny)                              # iteration m - 1
-            return cv(h + 2, ny, m > 0)
-
-        def finish():
-            """The rest of the last iteration: B's rows, then every collision (no Verlet step)."""
-            sweep(h, ny)
-            cv(0, ny, True, verlet=False)
-
-        with ThreadPoolExecutor(max_workers=1) as pool:
-            for m in range(n_iter + 1):
+        done = 0
+        while True:
+            h = kern.split_row(rowfree, nx, ny)
+            epoch = min(EPOCH, n_iter - done)
+            m = 0
+            while m < epoch:
                 if mon is not None:
-                    mon.step((base + m) / (base + n_iter + 1))
-                if m == n_iter:
-                    finish()
-                    return n_iter
-                saved = (pos.copy(), state.copy(), rowfree.copy()) if m > 0 else None
-                job = pool.submit(thread_b, m)
-                try:
-                    md_a, free_a = cv(0, h - 2, m > 0)
-                    sweep(0, h - 4)
-                finally:
-                    md_b, free_b = job.result()
-                md_s, free_s = cv(h - 2, h + 2, m > 0)
-                if m > 0:
-                    d = max(md_a, md_b, md_s)
-                    if d != 0.0 and d < _EARLY_STOP:
-                        pos[:], state[:], rowfree[:] = saved
-                        finish()
-                        return m
-                    if free_a + free_b + free_s == 0:
-                        return n_iter                     # nothing can move any more
-                sweep(h - 4, h)
-        return n_iter  # pragma: no cover - the loop returns
+                    mon.step((done + m) / n_iter)
+                m, status = kern.two_thread_phases(pos, old, state, nfree, hv, rowfree, nx, ny,
+                                                   wp, off, acc, sgl, dbl, h, m,
+                                                   min(epoch, m + per_call), spos, sstate, srows)
+                if status == 1:               # iteration m - 1 was the last
+                    finish(h)
+                    return done + m
+                if status == 2:
+                    return n_iter             # nothing can move any more
+            d, free = finish(h)
+            done += epoch
+            if done == n_iter:
+                if mon is not None:
+                    mon.check()
+                return n_iter
+            if d != 0.0 and d < _EARLY_STOP:
+                return done
+            if free == 0:
+                return n_iter
 
     def _pipeline(self, n_iter, mon):
         """Iterations 0 .. n_iter-1 of the pipeline; returns how many ran."""

@@ -69,19 +69,20 @@ def test_status_names_the_path(monkeypatch):
 
 
 @pytest.mark.parametrize("rigidness", [1, 2, 3])
-@pytest.mark.parametrize("two_threads", [False, True, "late"])
+@pytest.mark.parametrize("two_threads", [False, True, "epochs"])
 def test_simulation_is_bitwise_the_pipelines(monkeypatch, rigidness, two_threads):
     """Random terrains with walls (hanging cloth) and flat parts (early stop).
 
     With ``two_threads`` every grid is split between two threads (one
-    iteration apart, with a roll-back at the early stop); with ``"late"``
-    the first 7 iterations run on one thread and the rest on two.
+    iteration apart, with a roll-back at the early stop, the rows chosen
+    again every 32 iterations); with ``"epochs"`` every 5 iterations.
     """
-    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0 if two_threads is True else 10 ** 12)
-    monkeypatch.setattr(_clothsim, "MIN_LATE_SPLIT_PARTICLES", 0 if two_threads else 10 ** 12)
-    monkeypatch.setattr(_clothsim, "SPLIT_AFTER", 7)
+    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0 if two_threads else 10 ** 12)
+    if two_threads == "epochs":
+        monkeypatch.setattr(_clothsim, "EPOCH", 5)
     monkeypatch.setattr(_clothsim, "threads", lambda: 2)
-    rng = np.random.default_rng(rigidness + 10 * {False: 0, True: 1, "late": 2}[two_threads])
+    seed = {False: 0, True: 1, "epochs": 3}[two_threads]
+    rng = np.random.default_rng(rigidness + 10 * seed)
     lo = _clothsim.MIN_SPLIT_ROWS if two_threads else 3
     for _trial in range(12):
         ny, nx = int(rng.integers(lo, lo + 60)), int(rng.integers(3, 60))
@@ -105,6 +106,8 @@ def _sample(name):
     ("samp21", core.CSF(cloth_resolution=2.0, rigidness=2)),
     ("samp41", core.CSF(cloth_resolution=1.0, rigidness=1, slope_smoothing=True)),
     ("samp11", core.CSF(cloth_resolution=1.0, rigidness=3)),
+    # not a power of two: the kernels divide by the resolution instead of multiplying
+    ("samp21", core.CSF(cloth_resolution=0.7, rigidness=2)),
 ])
 def test_classify_ground_is_bitwise_the_numpy_one(monkeypatch, name, params):
     xyz = _sample(name)
