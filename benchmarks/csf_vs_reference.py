@@ -185,16 +185,30 @@ def load_isprs(path):
     return xyz, np.asarray(las.classification) == 2
 
 
+#: runs per side and ISPRS sample (the time is their median; the library's
+#: first two runs also give its self-agreement)
+REPEAT = 3
+
+
 def isprs_table(param_sets=PARAM_SETS, folder=ISPRS):
-    """One row per (sample, parameter set): agreement and total errors in percent."""
+    """One row per (sample, parameter set): agreement and total errors in percent.
+
+    Grove's runs must give the same labels every time (it is deterministic).
+    """
     rows = []
     for path in sorted(glob.glob(os.path.join(folder, "*.laz"))):
         xyz, ref = load_isprs(path)
         for label, res, rig, thr, sm in param_sets:
-            off1, t_off = run_official(xyz, res, rig, thr, sm)
-            off2, _ = run_official(xyz, res, rig, thr, sm)
+            # each side's time: the median of REPEAT runs in this process
+            offs = [run_official(xyz, res, rig, thr, sm) for _ in range(REPEAT)]
+            off1, off2 = offs[0][0], offs[1][0]
+            t_off = float(np.median([t for _, t in offs]))
             single, t_single = run_official_single_thread(xyz, res, rig, thr, sm)
-            ours, t_ours = run_grove(xyz, res, rig, thr, sm)
+            grv = [run_grove(xyz, res, rig, thr, sm) for _ in range(REPEAT)]
+            ours = grv[0][0]
+            if not all(np.array_equal(ours, g) for g, _ in grv):
+                raise RuntimeError(f"Grove gave different labels in two runs ({path}, {label})")
+            t_ours = float(np.median([t for _, t in grv]))
             rows.append(dict(
                 sample=os.path.basename(path).split("-")[0], params=label, n=len(xyz),
                 agree_single=100 * np.mean(ours == single), t_official_single=t_single,

@@ -286,7 +286,7 @@ class SequentialCloth:
 
         def finish(h):
             """The rest of an iteration: B's rows, then every collision (no Verlet step)."""
-            kern.sweep_rows(pos, state, nfree, rowfree, h, ny, nx, ny, wp, off, sgl, dbl)
+            kern.sweep_rows(pos, state, nfree, rowfree, h, ny, nx, ny, wp, off, sgl, dbl, 0)
             return kern.collide_verlet_rows(pos, old, state, nfree, hv, rowfree, 0, ny, nx, wp,
                                             off, acc, True, False)
 

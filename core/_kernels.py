@@ -75,7 +75,7 @@ def cloth_iterations(pos, old, state, nfree, hv, rows, nx, ny, wp, off, acc, sgl
     for t in range(n_iter):
         collide_verlet_rows(pos, old, state, nfree, hv, rows, 0, ny, nx, wp, off, acc,
                             False, True)
-        sweep_rows(pos, state, nfree, rows, 0, ny, nx, ny, wp, off, sgl, dbl)
+        sweep_rows(pos, state, nfree, rows, 0, ny, nx, ny, wp, off, sgl, dbl, 0)
         maxdiff, free = collide_verlet_rows(pos, old, state, nfree, hv, rows, 0, ny, nx, wp,
                                             off, acc, True, False)
         if maxdiff != 0.0 and maxdiff < _EARLY_STOP:
@@ -90,11 +90,13 @@ def _exact_inverse(res):
     """``1 / res`` when ``res`` is a power of two, else 0.
 
     Then ``v * (1 / res)`` and ``v / res`` are the correctly rounded value
-    of the same number, so equal for every ``v``, and a multiplication is
+    of the same number, so equal for every ``v`` (a subnormal ``res``,
+    whose inverse overflows, divides), and a multiplication is
     several times cheaper than a division (the cloth's usual 0.5, 1 and
     2 m are powers of two).
     """
-    return 1.0 / res if math.frexp(res)[0] == 0.5 else 0.0
+    inv = 1.0 / res
+    return inv if math.frexp(res)[0] == 0.5 and inv < math.inf else 0.0
 
 
 @nb.njit(cache=True, nogil=True, inline="always")
@@ -395,6 +397,8 @@ def collide_verlet_rows(pos, old, state, nfree, hv, rows, r0, r1, nx, wp, off, a
                 if pos[k] < h:
                     pos[k] = pos[k] + (h - pos[k])
                     state[k] = _PINNED
+                    # the counts that include k: k's own and its neighbours'
+                    # (the neighbourhood is symmetric: -off is in off)
                     nfree[k] -= 1
                     for q in range(16):
                         nfree[k + off[q]] -= 1
@@ -438,8 +442,9 @@ def _row_range(rows, j, nx, ny):
 #: free count of a free particle whose 16 neighbours are all free
 _ALL_FREE = 17
 #: rows of zero positions and ghost states after the grid in the sweep's
-#: ``pos`` and ``state`` (see :func:`sweep_rows`)
-SCRATCH_ROWS = 5
+#: ``pos`` and ``state``: two blocks of five, one scratch particle for each of
+#: the two threads (see :func:`sweep_rows`)
+SCRATCH_ROWS = 10
 
 
 @nb.njit(cache=True, nogil=True)
@@ -459,15 +464,12 @@ def free_counts(state, off, nfree):
 
 
 @nb.njit(cache=True, nogil=True)
-def _sweep_row(pos, state, nfree, j, c0, c1, wp, off, sgl, dbl):
+def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, sgl, dbl):
     """Columns ``c0 .. c1`` of row ``j``, one particle after the other.
 
     The indices are unsigned (``uo``: the offsets as two's complement), so
     numba does not test them for negative values.
     """
-    uo = np.empty(16, dtype=np.uint64)
-    for q in range(16):
-        uo[q] = np.uint64(off[q])
     base = (j + 2) * wp + 2
     for kk in range(base + c0, base + c1 + 1):
         k = np.uint64(kk)
@@ -502,7 +504,7 @@ def _sweep_row(pos, state, nfree, j, c0, c1, wp, off, sgl, dbl):
 
 
 @nb.njit(cache=True, nogil=True)
-def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl):
+def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, thread):
     """The constraint sweep of rows ``r0 .. r1-1``, with the raster order's result.
 
     Each particle's correction is a chain of 16 dependent steps, so one
@@ -516,11 +518,12 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl):
     interleaved neighbour by neighbour.
 
     A lane with nothing to do in a step (outside its row's columns, or no
-    free particle around) works on the *scratch* particle instead:
-    ``pos`` and ``state`` carry :data:`SCRATCH_ROWS` rows after the grid,
-    all zero and ghost, whose middle particle's neighbours are all in them,
-    so its corrections are zero and it stays zero.  When every other lane's
-    particle and its neighbours are free (``nfree`` 17, the common case
+    free particle around) works on a *scratch* particle instead: ``pos``
+    and ``state`` carry :data:`SCRATCH_ROWS` rows after the grid, all zero
+    and ghost, in two blocks of five rows; the middle particle of block
+    ``thread`` (0 or 1: each of two concurrent sweeps has its own) has all
+    its neighbours in the block, so its corrections are zero and it stays
+    zero.  When every busy lane's particle and its neighbours are free (``nfree`` 17, the common case
     where the cloth hangs) the step is the plain free-free correction.
     Otherwise it is written without branches on the particle states: the
     coefficients come from a table indexed by the two states (0 where the
@@ -539,15 +542,15 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl):
     uo = np.empty(16, dtype=np.uint64)
     for q in range(16):
         uo[q] = np.uint64(off[q])
-    # the scratch particle: the middle of the SCRATCH_ROWS rows after the grid
-    scratch = np.uint64(pos.shape[0] - (SCRATCH_ROWS - 2) * wp + 2)
+    # this thread's scratch particle: the middle of its block of five rows
+    scratch = np.uint64(pos.shape[0] - (SCRATCH_ROWS - 5 * thread - 2) * wp + 2)
     j = r0
     while j < r1:
         if r1 - j < 4:
             for jj in range(j, r1):
                 c0, c1 = _row_range(rows, jj, nx, ny)
                 if c1 >= c0:
-                    _sweep_row(pos, state, nfree, jj, c0, c1, wp, off, sgl, dbl)
+                    _sweep_row(pos, state, nfree, jj, c0, c1, wp, uo, sgl, dbl)
             break
         a0, b0 = _row_range(rows, j, nx, ny)
         a1, b1 = _row_range(rows, j + 1, nx, ny)
@@ -556,13 +559,13 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl):
         active = (b0 >= a0) + (b1 >= a1) + (b2 >= a2) + (b3 >= a3)
         if active <= 1:
             if b0 >= a0:
-                _sweep_row(pos, state, nfree, j, a0, b0, wp, off, sgl, dbl)
+                _sweep_row(pos, state, nfree, j, a0, b0, wp, uo, sgl, dbl)
             if b1 >= a1:
-                _sweep_row(pos, state, nfree, j + 1, a1, b1, wp, off, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 1, a1, b1, wp, uo, sgl, dbl)
             if b2 >= a2:
-                _sweep_row(pos, state, nfree, j + 2, a2, b2, wp, off, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 2, a2, b2, wp, uo, sgl, dbl)
             if b3 >= a3:
-                _sweep_row(pos, state, nfree, j + 3, a3, b3, wp, off, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 3, a3, b3, wp, uo, sgl, dbl)
             j += 4
             continue
         # lane L works on row j + L at column i - 4 L (its range shifted by 4 L)
@@ -674,7 +677,8 @@ def split_row(rows, nx, ny):
 
     Thread A sweeps rows ``[0, h-4)`` and B rows ``[h, ny)``; the work of a
     row is its columns that can change (:func:`_row_range`) plus a quarter
-    for each free particle (collision and Verlet step).
+    for each free particle (collision and Verlet step).  ``4 <= h <= ny - 2``
+    (the seam's collisions cover rows ``h-2 .. h+1``); needs ``ny >= 6``.
     """
     w = np.zeros(ny + 1)
     for j in range(ny):
@@ -682,7 +686,7 @@ def split_row(rows, nx, ny):
         w[j + 1] = w[j] + max(c1 - c0 + 1, 0) + 0.25 * rows[0, j]
     best = (ny + 4) // 2
     gap = np.inf
-    for h in range(4, ny + 1):
+    for h in range(4, ny - 1):            # the seam's rows h-2 .. h+1 exist
         d = abs(w[h - 4] - (w[ny] - w[h]))
         if d < gap:
             gap = d
@@ -713,9 +717,10 @@ def two_thread_phases(pos, old, state, nfree, hv, rows, nx, ny, wp, off, acc, sg
         The phase reached.
     status : int
         0: phases ``m0 .. m1-1`` ran; 1: iteration ``m-1`` was the early
-        stop, found in phase ``m``: the state is back at the start of phase
-        ``m`` (finish iteration ``m-1`` alone); 2: no free particle is left
-        after iteration ``m-1``.
+        stop, found in phase ``m``: positions, states and rows are back at
+        the start of phase ``m`` (finish iteration ``m-1`` alone; ``old``
+        is not restored, it only serves the move of a next iteration, which
+        there is not); 2: no free particle is left after iteration ``m-1``.
     """
     split = h * wp
     size = hv.shape[0]                    # the grid, without the scratch rows
@@ -734,12 +739,12 @@ def two_thread_phases(pos, old, state, nfree, hv, rows, nx, ny, wp, off, acc, sg
                                            off, acc, collide, True)
                 md[0] = d
                 fr[0] = f
-                sweep_rows(pos, state, nfree, rows, 0, h - 4, nx, ny, wp, off, sgl, dbl)
+                sweep_rows(pos, state, nfree, rows, 0, h - 4, nx, ny, wp, off, sgl, dbl, 0)
             else:
                 if collide:
                     spos[split:size] = pos[split:size]
                     sstate[split:size] = state[split:size]
-                    sweep_rows(pos, state, nfree, rows, h, ny, nx, ny, wp, off, sgl, dbl)
+                    sweep_rows(pos, state, nfree, rows, h, ny, nx, ny, wp, off, sgl, dbl, 1)
                 d, f = collide_verlet_rows(pos, old, state, nfree, hv, rows, h + 2, ny, nx, wp,
                                            off, acc, collide, True)
                 md[1] = d
@@ -756,7 +761,7 @@ def two_thread_phases(pos, old, state, nfree, hv, rows, nx, ny, wp, off, acc, sg
                 return m, 1
             if f + fr[0] + fr[1] == 0:
                 return m, 2
-        sweep_rows(pos, state, nfree, rows, h - 4, h, nx, ny, wp, off, sgl, dbl)
+        sweep_rows(pos, state, nfree, rows, h - 4, h, nx, ny, wp, off, sgl, dbl, 0)
     return m1, 0
 
 

@@ -95,6 +95,46 @@ def test_simulation_is_bitwise_the_pipelines(monkeypatch, rigidness, two_threads
             assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
 
 
+@pytest.mark.parametrize("free_rows", ["first", "last", "middle"])
+def test_two_threads_with_the_free_cloth_at_one_edge(monkeypatch, free_rows):
+    """Only a band of rows can move: the split row stays inside the grid.
+
+    The two threads' split follows the work, so a cloth free only in its
+    last (or first) rows pushes it to the edge; the seam's rows must still
+    exist (regression: ``split_row`` could return ``ny``).
+    """
+    monkeypatch.setattr(_clothsim, "MIN_SPLIT_PARTICLES", 0)
+    monkeypatch.setattr(_clothsim, "EPOCH", 3)
+    monkeypatch.setattr(_clothsim, "threads", lambda: 2)
+    rng = np.random.default_rng(7)
+    ny, nx = 26, 9
+    hv = np.full((ny, nx), 10.0)            # pinned at the first contact ...
+    band = {"first": slice(0, 2), "last": slice(ny - 3, ny), "middle": slice(12, 14)}[free_rows]
+    hv[band] = rng.normal(0, 1, hv[band].shape)   # ... except this band, which falls on
+    args = (hv, 10.05, _csf._NEIGHBOURS, (-0.2 * 0.65 ** 2) * 0.65 ** 2,
+            _csf._SINGLE_MOVE[2], _csf._DOUBLE_MOVE[2])
+    a, b = _both(monkeypatch, lambda: _clothsim.SequentialCloth(*args).simulate(60))
+    assert a[1][band].any() or a[2] < 60       # the band did move
+    assert a[2] == b[2]
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    rows = np.zeros((3, ny), dtype=np.int64)  # per row: free particles, first, last column
+    rows[0, band], rows[2, band] = nx, nx - 1   # as at the start: the band all free
+    assert 4 <= _jit.kernels().split_row(rows, nx, ny) <= ny - 2
+
+
+def test_exact_inverse_only_where_the_product_equals_the_quotient():
+    kern = _jit.kernels()
+    rng = np.random.default_rng(3)
+    v = np.concatenate([rng.normal(0, 1e3, 2000), [0.0, -0.0, 5e-324, 1e308]])
+    for res in (0.5, 1.0, 2.0, 0.25, 4.0, 2.0 ** -20):
+        inv = kern._exact_inverse(res)
+        assert inv == 1.0 / res
+        with np.errstate(over="ignore"):       # 1e308 / 2**-20 is inf both ways
+            assert np.array_equal(v * inv, v / res)
+    for res in (0.7, 1.5, 3.0, 2.0 ** -1070, 5e-324):
+        assert kern._exact_inverse(res) == 0.0       # the kernels divide
+
+
 def _sample(name):
     path = os.path.join(DATA, f"{name}-utm.laz")
     if not os.path.exists(path):
