@@ -463,6 +463,40 @@ def free_counts(state, off, nfree):
         nfree[k] = n
 
 
+@nb.njit(cache=True, nogil=True, inline="always")
+def _span(first, last, a, b):
+    """``[first, last]`` widened by the columns ``[a, b]`` (nothing when ``b < a``)."""
+    if b >= a:
+        return min(first, a), max(last, b)
+    return first, last
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _free_step(pos, n, p, dbl):
+    """A free centre at height ``p`` and its free neighbour ``n``: returns the centre's new height.
+
+    The library's ``c = (p2 - p1) * double; p1 += c; p2 -= c``.
+    """
+    v = pos[n]
+    c = (v - p) * dbl
+    pos[n] = v - c
+    return p + c
+
+
+@nb.njit(cache=True, nogil=True, inline="always")
+def _table_step(pos, state, n, e, p, a, b):
+    """The same for any two states: ``e`` is 3 x the centre's state (see :func:`sweep_rows`).
+
+    The centre moves by ``t * a``, the neighbour by ``-t * b``; a
+    coefficient 0 leaves the value unchanged (positions are finite).
+    """
+    k = e + np.uint64(state[n])
+    v = pos[n]
+    t = v - p
+    pos[n] = v - t * b[k]
+    return p + t * a[k]
+
+
 @nb.njit(cache=True, nogil=True)
 def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, sgl, dbl):
     """Columns ``c0 .. c1`` of row ``j``, one particle after the other.
@@ -479,11 +513,7 @@ def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, sgl, dbl):
         pk = pos[k]
         if nf == _ALL_FREE:
             for q in range(16):
-                k2 = k + uo[q]
-                v = pos[k2]
-                c = (v - pk) * dbl
-                pk = pk + c
-                pos[k2] = v - c
+                pk = _free_step(pos, k + uo[q], pk, dbl)
             pos[k] = pk
         elif state[k] == _FREE:
             for q in range(16):
@@ -579,20 +609,10 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
         base1 = base0 + wp - 4
         base2 = base1 + wp - 4
         base3 = base2 + wp - 4
-        first = nx + 12
-        last = -1
-        if b0 >= a0:
-            first = min(first, a0)
-            last = max(last, b0)
-        if b1 >= a1:
-            first = min(first, a1)
-            last = max(last, b1)
-        if b2 >= a2:
-            first = min(first, a2)
-            last = max(last, b2)
-        if b3 >= a3:
-            first = min(first, a3)
-            last = max(last, b3)
+        first, last = _span(nx + 12, -1, a0, b0)
+        first, last = _span(first, last, a1, b1)
+        first, last = _span(first, last, a2, b2)
+        first, last = _span(first, last, a3, b3)
         for i in range(first, last + 1):
             # a lane with nothing to do works on the scratch particle
             f0 = nfree[base0 + i] if a0 <= i and i <= b0 else 0
@@ -613,26 +633,10 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
                     and (f2 == _ALL_FREE or f2 == 0) and (f3 == _ALL_FREE or f3 == 0)):
                 for q in range(16):
                     o = uo[q]
-                    n = u0 + o
-                    v = pos[n]
-                    c = (v - p0) * dbl
-                    p0 = p0 + c
-                    pos[n] = v - c
-                    n = u1 + o
-                    v = pos[n]
-                    c = (v - p1) * dbl
-                    p1 = p1 + c
-                    pos[n] = v - c
-                    n = u2 + o
-                    v = pos[n]
-                    c = (v - p2) * dbl
-                    p2 = p2 + c
-                    pos[n] = v - c
-                    n = u3 + o
-                    v = pos[n]
-                    c = (v - p3) * dbl
-                    p3 = p3 + c
-                    pos[n] = v - c
+                    p0 = _free_step(pos, u0 + o, p0, dbl)
+                    p1 = _free_step(pos, u1 + o, p1, dbl)
+                    p2 = _free_step(pos, u2 + o, p2, dbl)
+                    p3 = _free_step(pos, u3 + o, p3, dbl)
             else:
                 e0 = np.uint64(3 * state[u0])
                 e1 = np.uint64(3 * state[u1])
@@ -640,30 +644,10 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
                 e3 = np.uint64(3 * state[u3])
                 for q in range(16):
                     o = uo[q]
-                    n = u0 + o
-                    e = e0 + np.uint64(state[n])
-                    v = pos[n]
-                    t = v - p0
-                    p0 = p0 + t * a[e]
-                    pos[n] = v - t * b[e]
-                    n = u1 + o
-                    e = e1 + np.uint64(state[n])
-                    v = pos[n]
-                    t = v - p1
-                    p1 = p1 + t * a[e]
-                    pos[n] = v - t * b[e]
-                    n = u2 + o
-                    e = e2 + np.uint64(state[n])
-                    v = pos[n]
-                    t = v - p2
-                    p2 = p2 + t * a[e]
-                    pos[n] = v - t * b[e]
-                    n = u3 + o
-                    e = e3 + np.uint64(state[n])
-                    v = pos[n]
-                    t = v - p3
-                    p3 = p3 + t * a[e]
-                    pos[n] = v - t * b[e]
+                    p0 = _table_step(pos, state, u0 + o, e0, p0, a, b)
+                    p1 = _table_step(pos, state, u1 + o, e1, p1, a, b)
+                    p2 = _table_step(pos, state, u2 + o, e2, p2, a, b)
+                    p3 = _table_step(pos, state, u3 + o, e3, p3, a, b)
             pos[u0] = p0
             pos[u1] = p1
             pos[u2] = p2
