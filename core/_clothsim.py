@@ -231,10 +231,10 @@ class SequentialCloth:
         self.pos, self.state = self._pbuf[:size], self._sbuf[:size]
         self.nfree = np.empty(size + extra, dtype=np.int8)
         kern.free_counts(self._sbuf, off, self.nfree)
-        if threads() > 1 and ny >= MIN_SPLIT_ROWS and nx * ny >= MIN_SPLIT_PARTICLES:
-            return self._two_threads(kern, n_iter, mon, rowfree, off)
         # about 2M particle updates per call between two cancellation checks
-        per_call = max(1, min(n_iter, 2_000_000 // max(nx * ny, 1)))
+        per_call = max(1, 2_000_000 // max(nx * ny, 1))
+        if threads() > 1 and ny >= MIN_SPLIT_ROWS and nx * ny >= MIN_SPLIT_PARTICLES:
+            return self._two_threads(kern, n_iter, mon, rowfree, off, per_call)
         done = 0
         while done < n_iter:
             if mon is not None:
@@ -252,7 +252,7 @@ class SequentialCloth:
             mon.check()
         return n_iter
 
-    def _two_threads(self, kern, n_iter, mon, rowfree, off):
+    def _two_threads(self, kern, n_iter, mon, rowfree, off, per_call):
         """The compiled sweep on two threads, one iteration apart, with the sequential result.
 
         Thread A owns rows ``[0, h)``, thread B rows ``[h, ny)``.  In phase
@@ -281,8 +281,6 @@ class SequentialCloth:
         acc, sgl, dbl = self.acc, self.sgl, self.dbl
         spos, sstate = np.empty_like(self.pos), np.empty_like(self.state)
         srows = np.empty_like(rowfree)
-        # about 2M particle updates per call between two cancellation checks
-        per_call = max(1, 2_000_000 // max(nx * ny, 1))
 
         def finish(h):
             """The rest of an iteration: B's rows, then every collision (no Verlet step)."""

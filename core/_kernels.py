@@ -498,12 +498,8 @@ def _table_step(pos, state, n, e, p, a, b):
 
 
 @nb.njit(cache=True, nogil=True)
-def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, sgl, dbl):
-    """Columns ``c0 .. c1`` of row ``j``, one particle after the other.
-
-    The indices are unsigned (``uo``: the offsets as two's complement), so
-    numba does not test them for negative values.
-    """
+def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, a, b, dbl):
+    """Columns ``c0 .. c1`` of row ``j``, one particle after the other (as :func:`sweep_rows`)."""
     base = (j + 2) * wp + 2
     for kk in range(base + c0, base + c1 + 1):
         k = np.uint64(kk)
@@ -514,23 +510,11 @@ def _sweep_row(pos, state, nfree, j, c0, c1, wp, uo, sgl, dbl):
         if nf == _ALL_FREE:
             for q in range(16):
                 pk = _free_step(pos, k + uo[q], pk, dbl)
-            pos[k] = pk
-        elif state[k] == _FREE:
+        else:
+            e = np.uint64(3 * state[k])
             for q in range(16):
-                k2 = k + uo[q]
-                s2 = state[k2]
-                if s2 == _FREE:
-                    c = (pos[k2] - pk) * dbl
-                    pk = pk + c
-                    pos[k2] = pos[k2] - c
-                elif s2 == _PINNED:
-                    pk = pk + (pos[k2] - pk) * sgl
-            pos[k] = pk
-        else:                             # pinned: only its free neighbours move
-            for q in range(16):
-                k2 = k + uo[q]
-                if state[k2] == _FREE:
-                    pos[k2] = pos[k2] - (pos[k2] - pk) * sgl
+                pk = _table_step(pos, state, k + uo[q], e, pk, a, b)
+        pos[k] = pk
 
 
 @nb.njit(cache=True, nogil=True)
@@ -561,14 +545,14 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
     are unsigned (the offsets as two's complement), so numba does not test
     them for negative values.
     """
-    # coefficients by 3 * (centre state) + (neighbour state): a moves the
-    # centre towards the neighbour, b the neighbour towards the centre
-    a = np.zeros(9)
-    b = np.zeros(9)
-    a[3 * _FREE + _FREE] = dbl
-    a[3 * _FREE + _PINNED] = sgl
-    b[3 * _FREE + _FREE] = dbl
-    b[3 * _PINNED + _FREE] = sgl
+    # coefficients by 3 * (centre state) + (neighbour state): ca moves the
+    # centre towards the neighbour, cb the neighbour towards the centre
+    ca = np.zeros(9)
+    cb = np.zeros(9)
+    ca[3 * _FREE + _FREE] = dbl
+    ca[3 * _FREE + _PINNED] = sgl
+    cb[3 * _FREE + _FREE] = dbl
+    cb[3 * _PINNED + _FREE] = sgl
     uo = np.empty(16, dtype=np.uint64)
     for q in range(16):
         uo[q] = np.uint64(off[q])
@@ -580,7 +564,7 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
             for jj in range(j, r1):
                 c0, c1 = _row_range(rows, jj, nx, ny)
                 if c1 >= c0:
-                    _sweep_row(pos, state, nfree, jj, c0, c1, wp, uo, sgl, dbl)
+                    _sweep_row(pos, state, nfree, jj, c0, c1, wp, uo, ca, cb, dbl)
             break
         a0, b0 = _row_range(rows, j, nx, ny)
         a1, b1 = _row_range(rows, j + 1, nx, ny)
@@ -589,13 +573,13 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
         active = (b0 >= a0) + (b1 >= a1) + (b2 >= a2) + (b3 >= a3)
         if active <= 1:
             if b0 >= a0:
-                _sweep_row(pos, state, nfree, j, a0, b0, wp, uo, sgl, dbl)
+                _sweep_row(pos, state, nfree, j, a0, b0, wp, uo, ca, cb, dbl)
             if b1 >= a1:
-                _sweep_row(pos, state, nfree, j + 1, a1, b1, wp, uo, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 1, a1, b1, wp, uo, ca, cb, dbl)
             if b2 >= a2:
-                _sweep_row(pos, state, nfree, j + 2, a2, b2, wp, uo, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 2, a2, b2, wp, uo, ca, cb, dbl)
             if b3 >= a3:
-                _sweep_row(pos, state, nfree, j + 3, a3, b3, wp, uo, sgl, dbl)
+                _sweep_row(pos, state, nfree, j + 3, a3, b3, wp, uo, ca, cb, dbl)
             j += 4
             continue
         # lane L works on row j + L at column i - 4 L (its range shifted by 4 L)
@@ -644,10 +628,10 @@ def sweep_rows(pos, state, nfree, rows, r0, r1, nx, ny, wp, off, sgl, dbl, threa
                 e3 = np.uint64(3 * state[u3])
                 for q in range(16):
                     o = uo[q]
-                    p0 = _table_step(pos, state, u0 + o, e0, p0, a, b)
-                    p1 = _table_step(pos, state, u1 + o, e1, p1, a, b)
-                    p2 = _table_step(pos, state, u2 + o, e2, p2, a, b)
-                    p3 = _table_step(pos, state, u3 + o, e3, p3, a, b)
+                    p0 = _table_step(pos, state, u0 + o, e0, p0, ca, cb)
+                    p1 = _table_step(pos, state, u1 + o, e1, p1, ca, cb)
+                    p2 = _table_step(pos, state, u2 + o, e2, p2, ca, cb)
+                    p3 = _table_step(pos, state, u3 + o, e3, p3, ca, cb)
             pos[u0] = p0
             pos[u1] = p1
             pos[u2] = p2
