@@ -148,9 +148,31 @@ SLOW_FILES = {"test_tiles.py", "test_csf_agreement.py", "test_cancel.py", "test_
 SLOW_FIXTURES = {"qgis_process", "qgis_process_json", "palm_model", "palm_classifier", "trained"}
 
 
+#: CPU seconds of the longest files (measured one file at a time on the reference machine,
+#: rounded).  ``make test`` runs whole files on two workers (``--dist loadfile``): the files are
+#: handed out longest first, so that no long file starts last while the other worker idles.
+#: A file not listed counts as short; the order only affects the wall time, never a result.
+FILE_SECONDS = {
+    "test_tiles.py": 120, "test_csf_agreement.py": 105, "test_jit.py": 80, "test_cancel.py": 75,
+    "test_multiscale_inventory.py": 70, "test_palm_inventory.py": 65, "test_multiscale_alg.py": 65,
+    "test_multiscale_accuracy.py": 60, "test_palm_models.py": 45, "test_errors_de.py": 45,
+    "test_csf_ground.py": 35, "test_lazpatch.py": 30, "test_desktop.py": 30, "test_units.py": 28,
+    "test_evaluation_alg.py": 27, "test_styles.py": 22, "test_orchard_map.py": 22, "test_voxel.py": 21,
+}
+
+
+def pytest_configure(config):
+    # pytest-xdist's default for --dist loadfile orders the files by their number of tests,
+    # which put single-test files of a minute and more at the very end: keep the order below
+    if hasattr(config.option, "loadscopereorder"):
+        config.option.loadscopereorder = False
+
+
 def pytest_collection_modifyitems(config, items):
-    """Mark ``slow`` (``make test-fast`` leaves them out; ``make test`` and CI run them)."""
+    """Mark ``slow`` (``make test-fast`` leaves them out; ``make test`` and CI run them), and
+    order the files longest first (:data:`FILE_SECONDS`; the tests of a file keep their order)."""
     for item in items:
         name = os.path.basename(str(item.fspath))
         if name in SLOW_FILES or SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.slow)
+    items.sort(key=lambda item: -FILE_SECONDS.get(os.path.basename(str(item.fspath)), 0))

@@ -149,7 +149,15 @@ def inputs(tmp_path_factory):
                                       seed=8)
     paths["plantation"] = synthetic.write_scene_las(plantation, str(d / "plantation.laz"),
                                                classify_truth=True)
-    del plantation
+    # classifymultiscale reaches 30 % only after some 17 s on the whole plantation: its input is
+    # the plantation's south-west 50 x 50 m (a quarter of the points, still several seconds)
+    sw = np.all(plantation.xyz[:, :2] < np.asarray(plantation.origin[:2]) + 50.0, axis=1)
+    quarter = synthetic.Scene(plantation.xyz[sw], plantation.labels[sw],
+                              None if plantation.rgb is None else plantation.rgb[sw],
+                              plantation.instance[sw], plantation.truth, plantation.crs, plantation.kind)
+    paths["plantation_quarter"] = synthetic.write_scene_las(quarter, str(d / "plantation_quarter.laz"),
+                                                       classify_truth=True)
+    del plantation, quarter
     model = core.classify.train_from_files([paths["plantation"]], [2, 4, 5], [0.5, 1.0, 2.0],
                                   classifier=0, max_points_per_class=500)
     paths["model"] = core.save_model(model, str(d / "model.json"))
@@ -218,8 +226,8 @@ def _params(alg, inp, out):
                  "OUTPUT_MODEL": f"{o}/model.json", "OUTPUT_HTML": f"{o}/training.html"},
                 [inp["plantation"]])
     if alg == "classifymultiscale":
-        return ({"INPUT": inp["plantation"], "MODEL": inp["model"], "OUTPUT": f"{o}/classified.laz"},
-                [inp["plantation"], inp["model"]])
+        return ({"INPUT": inp["plantation_quarter"], "MODEL": inp["model"],
+                 "OUTPUT": f"{o}/classified.laz"}, [inp["plantation_quarter"], inp["model"]])
     raise KeyError(alg)
 
 

@@ -106,10 +106,22 @@ def isprs(tmp_path_factory):
         np.save(npy, xyz)
         samples[name] = (xyz, ref, npy)
         for pname, (res, rig, thr, sm) in PARAMS.items():
-            jobs[f"{name}/{pname}"] = dict(xyz=npy, res=res, rig=rig, thr=thr, smooth=sm,
-                                           dir=str(folder), out=str(folder / f"{name}-{pname}.npy"))
+            job = dict(xyz=npy, res=res, rig=rig, thr=thr, smooth=sm, dir=str(folder),
+                       out=str(folder / f"{name}-{pname}.npy"))
+            if (name, res, rig, thr, sm) in EXPORTED:
+                # the simulation test's run: the same job with its cloth exported, in a folder
+                # of its own (the library writes cloth_nodes.txt into the working directory)
+                job.update(export=True, dir=str(tmp_path_factory.mktemp(f"{name}-{pname}")))
+            jobs[f"{name}/{pname}"] = job
     official = _run_official(jobs)
-    return samples, official
+    cloths = {key: (np.loadtxt(os.path.join(job["dir"], "cloth_nodes.txt")), official[key])
+              for key, job in jobs.items() if job.get("export")}
+    return samples, official, cloths
+
+
+#: (sample, res, rig, thr, slope smoothing) of the simulation test that are jobs of the
+#: fixture as well (relief-2m on samp61): their cloth is exported there, not computed twice
+EXPORTED = {("samp61", 2.0, 2, 0.5, False)}
 
 
 def _official_cloth(xyz_npy, folder, res, rig, thr, iterations=500):
@@ -145,10 +157,13 @@ def test_terrain_heights_match_the_library(isprs, tmp_path, name, res):
     and column are empty (the neighbour search, with its visit-flag quirks,
     fills over a thousand particles).
     """
-    samples, _ = isprs
+    samples = isprs[0]
     xyz, _, npy = samples[name]
     (ox, oy, nx, ny), hv = _terrain(xyz, res)
-    nodes, _ = _official_cloth(npy, tmp_path, res, 0, 0.5, iterations=300)
+    # every particle is pinned after at most 90 iterations (measured: 70 leave samp11, 109 m of
+    # relief, and the others partly unpinned); the library's further iterations (each costs the
+    # same) change nothing: 180, twice that
+    nodes, _ = _official_cloth(npy, tmp_path, res, 0, 0.5, iterations=180)
     assert nodes.shape == (nx * ny, 3)
     np.testing.assert_allclose(nodes[:, 0].reshape(ny, nx)[0], ox + np.arange(nx) * res, atol=1e-6)
     np.testing.assert_allclose(nodes[:, 1].reshape(ny, nx)[:, 0], oy + np.arange(ny) * res, atol=1e-6)
@@ -158,7 +173,7 @@ def test_terrain_heights_match_the_library(isprs, tmp_path, name, res):
 
 @pytest.mark.parametrize("name", ["samp12", "samp51"])
 def test_classifying_the_library_cloth_gives_its_labels(isprs, tmp_path, name):
-    samples, _ = isprs
+    samples = isprs[0]
     xyz, _, npy = samples[name]
     res, thr = 1.0, 0.5
     nodes, labels = _official_cloth(npy, tmp_path, res, 3, thr)
@@ -175,9 +190,13 @@ def test_classifying_the_library_cloth_gives_its_labels(isprs, tmp_path, name):
                                            ("samp31", 1.0, 3)])
 def test_simulated_cloth_matches_the_library(isprs, tmp_path, name, res, rig):
     """The hanging cloth (buildings, slopes) is the library's, particle by particle."""
-    samples, _ = isprs
+    samples, _, cloths = isprs
     xyz, _, npy = samples[name]
-    nodes, labels = _official_cloth(npy, tmp_path, res, rig, 0.5)
+    if (name, res, rig, 0.5, False) in EXPORTED:
+        pname = next(k for k, v in PARAMS.items() if v == (res, rig, 0.5, False))
+        nodes, labels = cloths[f"{name}/{pname}"]
+    else:
+        nodes, labels = _official_cloth(npy, tmp_path, res, rig, 0.5)
     result = core.classify_ground(xyz, core.CSF(cloth_resolution=res, rigidness=rig))
     ny, nx = result.cloth.shape
     official = nodes[:, 2].reshape(ny, nx)
@@ -191,7 +210,7 @@ def test_simulated_cloth_matches_the_library(isprs, tmp_path, name, res, rig):
 
 @pytest.mark.parametrize("pname", list(PARAMS))
 def test_agreement_and_error_on_isprs(isprs, pname):
-    samples, official = isprs
+    samples, official, _ = isprs
     res, rig, thr, sm = PARAMS[pname]
     p = core.CSF(cloth_resolution=res, rigidness=rig, class_threshold=thr, slope_smoothing=sm)
     per_sample = {}

@@ -59,6 +59,19 @@ def client():
     close(c, local)
 
 
+@pytest.fixture(scope="module")
+def palm_run(scenes, client, tmp_path_factory):
+    """The estate's palm inventory in 60 m tiles with its CHM mosaic, run once for the module:
+    compared with the single cloud, rerun (in a copy of its folder) and compared with the run on
+    a real cluster.  Its folder is never written to by the tests."""
+    from grove.core import trees
+    from grove.core.tiles import palm_inventory_tiles
+
+    base = tmp_path_factory.mktemp("palm_run")
+    return palm_inventory_tiles(scenes["palm"], str(base / "out"), trees.PalmInventoryParams(),
+                                tile_size=60, buffer=30, client=client, chm=str(base / "chm.vrt"))
+
+
 # -- catalog and tiling ----------------------------------------------------------------------
 
 
@@ -192,15 +205,14 @@ def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     assert result.extra["cells"] == pytest.approx(int(np.count_nonzero(single.map.n)), rel=0.005)
 
 
-def test_palm_tiles_equal_the_single_cloud(scenes, client, tmp_path):
+def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     """The same trees (within 0.1 m, none twice at the seams), ids unique, the same CHM."""
     from grove.core import read_cloud, trees
-    from grove.core.tiles import iter_trees, palm_inventory_tiles
+    from grove.core.tiles import iter_trees
     from scipy.spatial import cKDTree
 
     params = trees.PalmInventoryParams()
-    result = palm_inventory_tiles(scenes["palm"], str(tmp_path / "out"), params, tile_size=60,
-                                  buffer=30, client=client, chm=str(tmp_path / "chm.vrt"))
+    result = palm_run               # default parameters, 60 m tiles, 30 m buffer, the CHM mosaic
     # one crown scale for the estate, estimated on its fullest tile and used by every tile
     scale = result.extra["crown_scale"]
     whole = read_cloud(scenes["palm_whole"])
@@ -229,19 +241,24 @@ def test_palm_tiles_equal_the_single_cloud(scenes, client, tmp_path):
 # -- resuming, failures, cancel, memory --------------------------------------------------------
 
 
-def test_rerun_skips_finished_tiles_and_redoes_missing_ones(scenes, client, tmp_path):
+def test_rerun_skips_finished_tiles_and_redoes_missing_ones(scenes, client, palm_run, tmp_path):
     from grove.core import InputError, trees
     from grove.core.tiles import palm_inventory_tiles
     from grove.core.tiles.jobs import tile_paths
 
+    # the first run is the module's (with the CHM mosaic, so the reruns ask for it too: the
+    # tiles' markers record whether they hold a CHM); rerun in a copy of its folder
     folder = str(tmp_path / "out")
+    shutil.copytree(palm_run.folder, folder)
     params = trees.PalmInventoryParams()
-    first = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client)
+    first = palm_run
     assert first.skipped == []
-    again = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client)
+    again = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client,
+                                 chm=str(tmp_path / "chm_again.vrt"))
     assert sorted(again.skipped) == sorted(first.tiles) and again.extra == first.extra
     os.unlink(tile_paths(folder, "palm", first.tiles[2])["marker"])
-    third = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client)
+    third = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client,
+                                 chm=str(tmp_path / "chm_third.vrt"))
     assert sorted(set(first.tiles) - set(third.skipped)) == [first.tiles[2]]
     assert third.extra["trees"] == first.extra["trees"]
     with pytest.raises(InputError, match="holds the tiles of another run"):
@@ -347,7 +364,7 @@ def _free_port():
 
 
 @pytest.mark.slow
-def test_a_real_cluster_gives_the_same_trees(scenes, client, tmp_path):
+def test_a_real_cluster_gives_the_same_trees(scenes, palm_run, tmp_path):
     from grove.core import trees
     from grove.core.tiles import ClusterParams, palm_inventory_tiles
 
@@ -368,8 +385,7 @@ def test_a_real_cluster_gives_the_same_trees(scenes, client, tmp_path):
         params = trees.PalmInventoryParams()
         remote = palm_inventory_tiles(scenes["palm"], str(tmp_path / "remote"), params, tile_size=60,
                                       buffer=30, cluster=ClusterParams(scheduler=address))
-        local = palm_inventory_tiles(scenes["palm"], str(tmp_path / "local"), params, tile_size=60,
-                                     buffer=30, client=client)
+        local = palm_run            # the same parameters and tiling on the LocalCluster
         assert remote.extra["trees"] == local.extra["trees"] > 100
         assert {k: v["trees"] for k, v in remote.summaries.items()} == \
             {k: v["trees"] for k, v in local.summaries.items()}
