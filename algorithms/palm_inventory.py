@@ -120,9 +120,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
             result.n_used, result.n_input, result.ground_source, len(det)))
         feedback.pushInfo(self.tr("Gaussian window {0:.1f} px (sigma {1:.2f} px).").format(
             det.smoothing_used, trees.smoothing_sigma(det.smoothing_used)))
-        if det.crown_scale is not None:
-            feedback.pushInfo(self.tr("Crown spacing estimated from the CHM: {0:.2f} m.").format(
-                det.crown_scale.spacing))
+        self.report_crown_scale(feedback, det.crown_scale)
         if len(det) == 0:
             self.warn(feedback, self.tr(
                 "No tree top reaches the minimum height of {0:g} m: the outputs are empty. "

@@ -102,9 +102,8 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
                                             chm=chm, progress=mon.sub(0.0, 0.95),
                                             log=logger(feedback))
         n = result.extra["trees"]
-        if result.extra.get("crown_scale") is not None:
-            feedback.pushInfo(self.tr("Crown spacing estimated on the fullest tile and used by every tile: "
-                                      "{0:.2f} m.").format(result.extra["crown_scale"].spacing))
+        self.report_crown_scale(feedback, result.extra.get("crown_scale"), self.tr(
+            "Crown spacing estimated on the fullest tile and used by every tile: {0:.2f} m."))
         feedback.pushInfo(self.tr("{0} tiles, {1} points; ground from {2}; {3} palms.").format(
             len(result.tiles), result.points, ", ".join(result.extra["ground_sources"]), n))
         if result.extra["ground_sources"] and len(result.extra["ground_sources"]) > 1:

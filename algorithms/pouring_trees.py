@@ -69,9 +69,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
         det, wkt = trees.detect_trees_raster(path, band, params, progress=mon.sub(0.02, 0.95))
         feedback.pushInfo(self.tr("CHM: {0} x {1} cells; Gaussian window {2:.1f} px (sigma {3:.2f} px).").format(
             det.grid.width, det.grid.height, det.smoothing_used, trees.smoothing_sigma(det.smoothing_used)))
-        if det.crown_scale is not None:
-            feedback.pushInfo(self.tr("Crown spacing estimated from the CHM: {0:.2f} m.").format(
-                det.crown_scale.spacing))
+        self.report_crown_scale(feedback, det.crown_scale)
         if len(det) == 0:
             self.warn(feedback, self.tr(
                 "No tree top reaches the minimum height of {0:g} m: the outputs are empty. "

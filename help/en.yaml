@@ -387,7 +387,10 @@ palminventory: >-
   <i>s</i> is estimated from the canopy height model: the spacing sqrt(canopy area / number of maxima)
   of the maxima of the model smoothed with a sigma of 0.18 <i>s</i> (a fixed point), checked against the
   number of blobs (MARKER_SCALE) and at least 0.9 times the median distance between neighbouring maxima
-  (where ground shows between the crowns), and how it grows with the palm height, <i>s(h)</i>. The automatic
+  (where ground shows between the crowns), and how it grows with the palm height, <i>s(h)</i>. Where the
+  canopy shows a planting grid (peaks of its autocorrelation), <i>s</i> is raised to the square root of
+  the grid's area per palm when that is larger, so young palms and crowns split into several maxima
+  do not shrink it; the log reports the grid. The automatic
   smoothing sigma is SMOOTHING_SCALE times <i>s</i>. With fewer than 12 maxima (a few palms) DEFAULT_SPACING
   (m, a usual planting spacing) is assumed.</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
@@ -467,8 +470,9 @@ pouringtrees: >-
   something is automatic (a smoothing window of 0, TOP_WINDOW, SHAPE_MERGE, FRAGMENT_AREA, MARKER_SCALE
   or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
   sqrt(canopy area / number of maxima) of the maxima of the CHM smoothed with a sigma of 0.18 <i>s</i>
-  (a fixed point), at least 0.9 times the median distance between neighbouring maxima, and how it
-  grows with the tree height, <i>s(h)</i>. The automatic smoothing sigma is
+  (a fixed point), at least 0.9 times the median distance between neighbouring maxima (or the square
+  root of the area per tree of a planting grid, where the canopy shows one), and how it grows with the
+  tree height, <i>s(h)</i>. The automatic smoothing sigma is
   SMOOTHING_SCALE times <i>s</i> (0.08 by default; the palm inventory uses 0.12). A CHM with fewer than
   12 maxima says nothing about the spacing: DEFAULT_SPACING (m) is assumed.</dd><dt>Top window as a
   fraction of the crown spacing (TOP_WINDOW; advanced, default 0 = use the radius)</dt><dd>A top must be

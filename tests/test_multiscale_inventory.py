@@ -1,11 +1,12 @@
 """grove:palminventory with a multi-scale model: broadleaf trees and shrubs are no
-longer counted as palms (commission falls), and MA >= 0.93 against palms only.
+longer counted as palms (commission falls), and MA >= 0.97 against palms only (issue 14's
+target for a model trained on other scenes).
 
-Measured 0.943 (116 of 116 palms, 7 commissions: 5 split crowns of young palms, 2 broadleaf
-trees).  The crown spacing estimated from the palm-only canopy (7.0 m) is below the planting
-spacing (8.5 m) because the fronds of the young palms (4-6 m) lie under the 3.5 m minimum
-height; with the spacing given (8.5 m) MA is 1.0.  Issue 14's target (0.97) is not met on this
-scene kind (0.91-0.95 on seeds 61-65); see docs/accuracy.md."""
+Measured 0.983 (116 of 116 palms, 2 commissions).  The palm-only canopy's count of maxima
+gives a spacing of 7.0 m, below the planting grid's (8.5 m triangular, sqrt(area per palm)
+7.9 m), because the fronds of the young palms (4-6 m) lie under the 3.5 m minimum height; the
+planting grid found in the CHM's autocorrelation restores it (before: MA 0.943, 5 split crowns
+of young palms).  Validation seeds 61-65: 0.983-1.000; see docs/accuracy.md."""
 
 import numpy as np
 import palmfactory
@@ -44,7 +45,7 @@ def test_model_removes_broadleaf_commissions(palm_model, tmp_path, qgis_process_
               f"(ground from {res['results'].get('GROUND_SOURCE')})")
     without, with_model = out["without"][0], out["with"][0]
     assert out["with"][1].get("GROUND_SOURCE") == "model"
-    assert with_model.mapping_accuracy >= 0.93
+    assert with_model.mapping_accuracy >= 0.97
     assert with_model.commission < without.commission / 2
     assert with_model.mapping_accuracy > without.mapping_accuracy
     # the broadleaf trees are what the model stops counting

@@ -104,6 +104,7 @@ from ..io.crs import Units
 from ..io.crs import units as crs_units
 from ..io.raster import GridSpec, read_height_grid
 from ..progress import as_monitor
+from .lattice import planting_lattice
 
 __all__ = [
     "PouringParams",
@@ -342,6 +343,10 @@ class CrownScale:
     first_spacing : float
         The spacing of the smoothed maxima before the blob check (equal to
         ``spacing`` when the check was off or kept it).
+    lattice_spacing : float
+        ``sqrt`` of the area per planting position of the planting grid
+        (:func:`~grove.core.trees.lattice.planting_lattice`), NaN when the
+        canopy shows no grid.
     """
 
     spacing: float
@@ -351,6 +356,7 @@ class CrownScale:
     intercept: float
     slope: float
     first_spacing: float = math.nan
+    lattice_spacing: float = math.nan
 
     @property
     def valid(self) -> bool:
@@ -497,6 +503,9 @@ _BLOB_WINDOW = 1.5         # a blob marker is the highest response within this m
 _BLOB_ITERATIONS = 6       # the blob check: at most this many steps of s = sqrt(A / N_blobs)
 _BLOB_TOLERANCE = 0.02     # ... until s changes by at most 2 %
 _BLOB_RANGE = (0.7, 0.87)  # ... and it is used only 13-30 % below the first estimate
+#: a planting lattice raises the spacing to its area per position, by at most this factor
+#: (never lowers it: where crowns interlock, crowns wider than the grid need the larger scale)
+_LATTICE_MAX_RAISE = 1.5
 
 
 def _block_mean(chm, f):
@@ -573,7 +582,7 @@ def _neighbour_distance(smoothed, sigma_px, min_height, cell):
 
 def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.5,
                          kappa: float = 0.18, progress=None, is_cancelled=None,
-                         blob_scale: float = 0.0) -> CrownScale:
+                         blob_scale: float = 0.0, lattice: bool = True) -> CrownScale:
     """The dominant crown spacing of a CHM, and how it changes with height.
 
     At a Gaussian smoothing of sigma, the CHM has ``N(sigma)`` local maxima
@@ -614,6 +623,15 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     while a closed canopy on a triangular grid gives ``sqrt(A / N)`` = 0.93
     times it and is left alone.
 
+    Last of all, where the canopy shows a planting grid
+    (:func:`~grove.core.trees.lattice.planting_lattice`: peaks of the CHM's
+    autocorrelation), ``s`` is raised to the grid's ``sqrt(area per
+    position)`` when that is larger (by at most 1.5 times).  Under a closed
+    canopy ``sqrt(A / N)`` is exactly that area, so this is the same
+    quantity measured where no crown can hide it: young palms whose fronds
+    lie below ``min_height``, crowns that show as several maxima.  It never
+    lowers ``s`` (crowns wider than the grid need the larger scale).
+
     Parameters
     ----------
     chm : ndarray of shape ``grid.shape``
@@ -624,6 +642,8 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     progress, is_cancelled : callable, optional
     blob_scale : float
         0 (default): no blob check.
+    lattice : bool
+        Use the planting grid when there is one (default).
 
     Returns
     -------
@@ -758,10 +778,19 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     if _SCALE_NN_FACTOR * nn > spacing:          # gaps between the crowns: area under-counts
         f_s = _SCALE_NN_FACTOR * nn / spacing
         spacing, intercept, slope = spacing * f_s, intercept * f_s, slope * f_s
+    lat_spacing = math.nan
+    if lattice:
+        mon.check()
+        lat = planting_lattice(tiles, cc, spacing, min_height)
+        if lat is not None:
+            lat_spacing = lat.spacing
+            if spacing < lat.spacing <= _LATTICE_MAX_RAISE * spacing:
+                f_s = lat.spacing / spacing          # the area per planting position
+                spacing, intercept, slope = spacing * f_s, intercept * f_s, slope * f_s
     mon.report(1.0)
     return CrownScale(spacing=float(spacing), probe_sigma=float(ladder[i]), n_maxima=int(n),
                       canopy_area=area, intercept=intercept, slope=slope,
-                      first_spacing=first)
+                      first_spacing=first, lattice_spacing=float(lat_spacing))
 
 
 def blob_markers(chm: np.ndarray, grid: GridSpec, sigma: float, min_height: float = 3.5):
@@ -1046,6 +1075,8 @@ def _window_suppressed(s, tr, tc, top_value, top_radius):
         yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
         disc = ((yy * yy + xx * xx) <= rad * rad) & ((yy != 0) | (xx != 0))
         dy, dx = yy[disc], xx[disc]
+        if len(dy) == 0:                # a window under one cell: no neighbour to be higher
+            continue
         chunk = max(1, 4_000_000 // len(dy))
         for a in range(0, len(sel), chunk):
             sub = sel[a:a + chunk]

@@ -1,0 +1,86 @@
+"""The planting lattice (``grove.core.trees.lattice``): known grids, and none in a random stand."""
+
+import math
+
+import numpy as np
+import pytest
+from grove import core
+from grove.core.trees.lattice import planting_lattice
+
+CELL = 0.5
+
+
+def _crowns(points, size, rng, radius=3.0):
+    """Domed crowns (heights 8-12 m) at ``points`` (m) on a ``size`` m square, 0.5 m cells."""
+    n = int(size / CELL)
+    c = (np.arange(n) + 0.5) * CELL
+    xx, yy = np.meshgrid(c, size - c)                   # row 0 is north
+    chm = np.zeros((n, n))
+    for x, y in points:
+        d2 = (xx - x) ** 2 + (yy - y) ** 2
+        chm = np.maximum(chm, rng.uniform(8, 12) * np.exp(-d2 / (2 * (radius / 2) ** 2)))
+    return chm
+
+
+def _grid_points(a, b, angle_deg, size, rng, jitter=0.3, shear=0.0):
+    """A lattice with vectors ``(a, 0)`` and ``(shear, b)`` rotated by ``angle_deg``."""
+    t = math.radians(angle_deg)
+    R = np.array([[math.cos(t), -math.sin(t)], [math.sin(t), math.cos(t)]])
+    k = int(2 * size / min(a, b)) + 2
+    i, j = np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1))
+    p = np.column_stack([i.ravel() * a + j.ravel() * shear, j.ravel() * b]) @ R.T + size / 2
+    p += rng.normal(0, jitter, p.shape)
+    return p[(p[:, 0] > 1) & (p[:, 0] < size - 1) & (p[:, 1] > 1) & (p[:, 1] < size - 1)]
+
+
+@pytest.mark.parametrize("a, b, shear, angle", [
+    (8.5, 8.5 * math.sqrt(3) / 2, 4.25, 17.0),      # triangular, 8.5 m, rotated
+    (7.0, 7.0, 0.0, 0.0),                            # square, 7 m
+    (6.0, 9.0, 0.0, 35.0),                           # rows 9 m apart, 6 m along the row
+])
+def test_known_grids(a, b, shear, angle):
+    rng = np.random.default_rng(3)
+    size = 100.0
+    chm = _crowns(_grid_points(a, b, angle, size, rng, shear=shear), size, rng)
+    lat = planting_lattice([chm], CELL, 0.9 * math.sqrt(a * b), 3.5)
+    assert lat is not None
+    assert lat.spacing == pytest.approx(math.sqrt(a * b), rel=0.03)      # area per position
+    d = sorted(lat.distances)
+    assert d[0] == pytest.approx(min(a, math.hypot(shear, b)), abs=0.5)
+
+
+def test_tiles_add_up_to_the_whole():
+    rng = np.random.default_rng(4)
+    chm = _crowns(_grid_points(7.0, 7.0, 0.0, 120.0, rng), 120.0, rng)
+    whole = planting_lattice([chm], CELL, 6.5)
+    parts = planting_lattice([chm[:120, :120], chm[120:, 120:], chm[:120, 120:]], CELL, 6.5)
+    assert whole.spacing == pytest.approx(7.0, rel=0.03)
+    assert parts.spacing == pytest.approx(7.0, rel=0.03)
+
+
+def test_random_stand_has_no_lattice():
+    rng = np.random.default_rng(5)
+    size = 100.0
+    pts = rng.uniform(1, size - 1, (int(size * size / 49), 2))     # as many trees as a 7 m grid
+    chm = _crowns(pts, size, rng)
+    assert planting_lattice([chm], CELL, 6.5) is None
+    assert planting_lattice([np.zeros((40, 40))], CELL, 6.5) is None   # no canopy
+    assert planting_lattice([chm], CELL, float("nan")) is None
+
+
+def test_crown_scale_uses_the_grid_of_young_palms():
+    # small crowns (2.4 m across) on an 8.5 m triangular grid: the count of maxima on the
+    # canopy area says 1.5 m, the neighbour-distance floor 7.2 m; the grid says 7.9 m (the
+    # area per position)
+    rng = np.random.default_rng(6)
+    size = 100.0
+    pts = _grid_points(8.5, 8.5 * math.sqrt(3) / 2, 0.0, size, rng, shear=4.25)
+    chm = _crowns(pts, size, rng, radius=1.2)
+    g = core.GridSpec(0.0, size, CELL, chm.shape[1], chm.shape[0])
+    with_grid = core.trees.pouring.estimate_crown_scale(chm, g, 3.5)
+    without = core.trees.pouring.estimate_crown_scale(chm, g, 3.5, lattice=False)
+    assert with_grid.lattice_spacing == pytest.approx(8.5 * math.sqrt(math.sqrt(3) / 2), rel=0.03)
+    assert with_grid.first_spacing < 0.25 * with_grid.spacing
+    assert without.spacing < 0.95 * with_grid.spacing
+    assert with_grid.spacing == pytest.approx(with_grid.lattice_spacing)
+    assert math.isnan(without.lattice_spacing)
