@@ -153,9 +153,9 @@ SLOW_FIXTURES = {"qgis_process", "qgis_process_json", "palm_model", "palm_classi
 #: handed out longest first, so that no long file starts last while the other worker idles.
 #: A file not listed counts as short; the order only affects the wall time, never a result.
 FILE_SECONDS = {
-    "test_tiles.py": 120, "test_csf_agreement.py": 105, "test_jit.py": 80, "test_cancel.py": 75,
+    "test_tiles.py": 120, "test_csf_agreement.py": 105, "test_jit.py": 65, "test_cancel.py": 75,
     "test_multiscale_inventory.py": 70, "test_palm_inventory.py": 65, "test_multiscale_alg.py": 65,
-    "test_multiscale_accuracy.py": 60, "test_palm_models.py": 45, "test_errors_de.py": 45,
+    "test_multiscale_accuracy.py": 60, "test_palm_models.py": 45, "test_errors_de.py": 15,
     "test_csf_ground.py": 35, "test_lazpatch.py": 30, "test_desktop.py": 30, "test_units.py": 28,
     "test_evaluation_alg.py": 27, "test_styles.py": 22, "test_orchard_map.py": 22, "test_voxel.py": 21,
 }

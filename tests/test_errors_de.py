@@ -1,9 +1,13 @@
-"""Core error messages in German through scripts/qgis_process (issue 7).
+"""Core error messages in German, through scripts/qgis_process and in process (issue 7).
 
 For each catalogue code of ``grove.core.errors.MESSAGES`` that a user can
-meet through an algorithm, the algorithm runs through ``scripts/qgis_process``
-with ``GROVE_LOCALE=de_DE`` on input made to raise exactly that error.  The
-message must be the German one, not the English template.
+meet through an algorithm, the algorithm runs on input made to raise exactly
+that error, in German: three codes (``HEADLESS``, one per algorithm) through
+``scripts/qgis_process`` with ``GROVE_LOCALE=de_DE`` (the plugin's own
+translator, from QGIS's locale), the others in this process with
+``i18n/grove_de.qm`` installed (the same translation lookup, without a QGIS
+start-up per code).  The message must be the German one, not the English
+template.
 
 While ``i18n/grove_de.ts`` has no finished translation of a code, its case is
 an expected failure ("not translated yet") -- it passes as soon as the
@@ -147,19 +151,50 @@ def cases(tmp_path_factory):
     return _cases(tmp_path_factory.mktemp("errors_de"))
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("code", EXERCISED)
-def test_error_is_german(code, cases, qgis_process):
-    from grove.core.errors import MESSAGES
+#: the codes run through qgis_process (one per algorithm); the others run in process
+HEADLESS = ("geographic_crs", "class_list_item", "too_few_classes")
 
+
+@pytest.fixture
+def german_translator(qgis_app):
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    translator = QTranslator()
+    assert translator.load(os.path.join(ROOT, "i18n", "grove_de.qm"))
+    QCoreApplication.installTranslator(translator)
+    try:
+        yield translator
+    finally:
+        QCoreApplication.removeTranslator(translator)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("code", HEADLESS)
+def test_error_is_german(code, cases, qgis_process):
     alg, params = cases[code]
     args = ["run", alg, "--"] + [f"{k}={v}" for k, v in params.items()]
     proc = qgis_process(*args, env={"GROVE_LOCALE": "de_DE"}, timeout=180)
     said = proc.stdout + proc.stderr
     assert proc.returncode != 0, said[-1500:]
+    assert "ERROR:" in said, said[-1500:]
+    _assert_german(code, said)
+
+
+@pytest.mark.parametrize("code", [c for c in EXERCISED if c not in HEADLESS])
+def test_error_is_german_in_process(code, cases, run_alg, german_translator):
+    from qgis.core import QgsProcessingException
+
+    alg, params = cases[code]
+    with pytest.raises(QgsProcessingException) as err:
+        run_alg(alg, params)
+    _assert_german(code, str(err.value))
+
+
+def _assert_german(code, said):
+    from grove.core.errors import MESSAGES
+
     english = _literal(MESSAGES[code])
     german = _german().get(MESSAGES[code])
-    assert "ERROR:" in said, said[-1500:]
     if german is None:
         if english in said:
             pytest.xfail(f"{code}: no German translation in i18n/grove_de.ts yet")

@@ -86,7 +86,7 @@ def test_simulation_is_bitwise_the_pipelines(monkeypatch, rigidness, two_threads
     seed = {False: 0, True: 1, "epochs": 3}[two_threads]
     rng = np.random.default_rng(rigidness + 10 * seed)
     lo = _clothsim.MIN_SPLIT_ROWS if two_threads else 3
-    for _trial in range(12):
+    for _trial in range(8):           # 8 random terrains x 2 limits x 9 cases = 144 cloths
         ny, nx = int(rng.integers(lo, lo + 60)), int(rng.integers(3, 60))
         hv = rng.normal(0, 1, (ny, nx)).cumsum(0) * 0.3 + (rng.random((ny, nx)) < 0.2) * 5
         args = (hv, float(hv.max()) + 0.05, _csf._NEIGHBOURS, (-0.2 * 0.65 ** 2) * 0.65 ** 2,

@@ -196,16 +196,20 @@ def test_algorithm(tmp_path, run_alg):
     np.testing.assert_array_equal(laspy.read(out).points.array, cloud.las.points.array[kept])
 
 
-def test_algorithm_bad_voxel_size(tmp_path, qgis_process):
+def test_algorithm_bad_voxel_size(tmp_path, qgis_process, run_alg):
+    from qgis.core import QgsProcessingException
+
     src = _las_file(tmp_path, n=200)
     out = tmp_path / "vf.laz"
-    for bad in ("0", "-0.1"):
-        proc = qgis_process("run", "grove:voxelfilter", "--", f"INPUT={src}", f"VOXEL_SIZE={bad}",
-                            f"OUTPUT={out}")
-        assert proc.returncode != 0
-        assert "voxel size must be positive" in (proc.stdout + proc.stderr)
-        assert "Traceback" not in proc.stdout + proc.stderr
-        assert not out.exists()
+    proc = qgis_process("run", "grove:voxelfilter", "--", f"INPUT={src}", "VOXEL_SIZE=0",
+                        f"OUTPUT={out}")                          # headless: no traceback
+    assert proc.returncode != 0
+    assert "voxel size must be positive" in (proc.stdout + proc.stderr)
+    assert "Traceback" not in proc.stdout + proc.stderr
+    assert not out.exists()
+    with pytest.raises(QgsProcessingException, match="voxel size must be positive"):
+        run_alg("grove:voxelfilter", {"INPUT": src, "VOXEL_SIZE": -0.1, "OUTPUT": str(out)})
+    assert not out.exists()
 
 
 def test_qgis_process_default_size(tmp_path, qgis_process_json):
