@@ -400,7 +400,7 @@ palminventory: >-
   looks like one crown: at most SHAPE_MERGE times <i>s(h)</i>² in area and at most MAX_ELONGATION (the
   square root of the ratio of its second moments) elongated. The arches of one palm are sectors of a
   round crown; two neighbours are an elongated pair. 0 = off.</dd><dt>Fragments (FRAGMENT_AREA,
-  FRAGMENT_DISTANCE; advanced, default 0.35 and 0.8)</dt><dd>A crown smaller than FRAGMENT_AREA times
+  FRAGMENT_DISTANCE; advanced, default 0.35 and 0.6)</dt><dd>A crown smaller than FRAGMENT_AREA times
   <i>s</i>² whose top lies within FRAGMENT_DISTANCE times <i>s</i> of a higher, larger crown's top joins it
   (the fronds of a low palm that rise above the minimum height around a centre below it). 0 = off.</dd><dt>Blob
   markers (MARKER_SCALE; advanced, default 0.28)</dt><dd>The maxima of the scale-normalised Laplacian of
@@ -744,7 +744,7 @@ palminventorytiles: >-
   MIN_BORDER_ANGLE default 60 degrees), the crown scale (SMOOTHING_SCALE default 0.12, DEFAULT_SPACING
   default 9 m, TOP_WINDOW default 0.25), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
-  default 0.8) and blob markers (MARKER_SCALE default 0.28; advanced)</dt><dd>As in
+  default 0.6) and blob markers (MARKER_SCALE default 0.28; advanced)</dt><dd>As in
   grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells

@@ -301,7 +301,7 @@ class PouringParams:
 #: prominence 0.03 m (noise only), the maxima of one crown (frond arches, a
 #: flat top) merged when their union is round (elongation <= 1.5) and at
 #: most 1.4 s(h)² (s at the top's height), fragments of low crowns
-#: (< 0.35 s²) joined to a higher crown within 0.8 s, and the position from
+#: (< 0.35 s²) joined to a higher crown within 0.6 s, and the position from
 #: the top 0.75 m (on CHM + DTM when palm_inventory passes the DTM).  Round 2
 #: added blob markers at 0.28 s: window and shape merges between two marked
 #: crowns are refused (worst case over the tuning scenes 0.57 -> 0.75, where
@@ -309,7 +309,7 @@ class PouringParams:
 PALM_PARAMS = PouringParams(smoothing_size=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
-                            fragment_distance=0.8, marker_scale=0.28, top_depth=0.75)
+                            fragment_distance=0.6, marker_scale=0.28, top_depth=0.75)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
