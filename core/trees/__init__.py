@@ -2,6 +2,7 @@
 
 - :mod:`.chm`: :func:`canopy_height_model` (DTM, DSM, CHM);
 - :mod:`.pouring`: :func:`detect_trees` (pouring with ray-based crown correction);
+- :mod:`.lattice`: :func:`planting_lattice`, the planting grid that sets a plantation's crown spacing;
 - :mod:`.palms`: :func:`palm_inventory`, the whole chain from a cloud;
 - :mod:`.matching`: :func:`match_trees`, detection accuracy against reference trees.
 """
@@ -16,6 +17,7 @@ from .chm import (
     rasterize_max,
     remove_spikes,
 )
+from .lattice import Lattice, planting_lattice
 from .matching import (
     STATUS_COLOURS,
     STATUS_COMMISSION,
@@ -43,6 +45,7 @@ __all__ = [
     "interpolate_ground", "rasterize_max", "remove_spikes",
     "STATUS_COLOURS", "STATUS_COMMISSION", "STATUS_DETECTED", "STATUS_OMISSION", "MatchResult",
     "greedy_match", "match_trees",
+    "Lattice", "planting_lattice",
     "PalmInventoryParams", "PalmInventoryResult", "palm_inventory", "palm_inventory_cloud",
     "PALM_PARAMS", "PouringParams", "TreeDetection", "correct_rays", "detect_trees", "detect_trees_raster", "pour",
     "smooth_chm", "smoothing_sigma",
