@@ -84,3 +84,29 @@ def test_crown_scale_uses_the_grid_of_young_palms():
     assert without.spacing < 0.95 * with_grid.spacing
     assert with_grid.spacing == pytest.approx(with_grid.lattice_spacing)
     assert math.isnan(without.lattice_spacing)
+
+
+def test_pouringtrees_reports_the_grid(tmp_path, run_alg):
+    from qgis.core import QgsProcessingFeedback
+
+    class Log(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.lines = []
+
+        def pushInfo(self, info):  # noqa: N802 (Qt API)
+            self.lines.append(info)
+
+    rng = np.random.default_rng(8)
+    size = 80.0
+    chm = _crowns(_grid_points(8.0, 8.0, 10.0, size, rng), size, rng, radius=3.5).astype(np.float32)
+    g = core.GridSpec(500000.0, 5400000.0 + size, CELL, chm.shape[1], chm.shape[0])
+    src = core.io.write_height_raster(str(tmp_path / "grid.tif"), chm, g, "EPSG:32632")
+    log = Log()
+    res = run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "TOP_WINDOW": 0.25,
+                                         "OUTPUT_TREES": str(tmp_path / "t.gpkg")}, feedback=log)
+    grid = [line for line in log.lines if "planting grid" in line]
+    assert len(grid) == 1, log.lines
+    area = float(grid[0].split(": ")[1].split(" m²")[0])
+    assert area == pytest.approx(64.0, rel=0.06)              # 8 m x 8 m per tree
+    assert res["TREE_COUNT"] >= 0.9 * (size / 8.0) ** 2
