@@ -49,6 +49,21 @@ def test_known_grids(a, b, shear, angle):
     assert d[0] == pytest.approx(min(a, math.hypot(shear, b)), abs=0.5)
 
 
+def test_jittered_grid_and_hedgerows():
+    rng = np.random.default_rng(11)
+    tri = math.sqrt(8.5 * 8.5 * math.sqrt(3) / 2)
+    pts = _grid_points(8.5, 8.5 * math.sqrt(3) / 2, 25.0, 100.0, rng, jitter=1.0, shear=4.25)
+    lat = planting_lattice([_crowns(pts, 100.0, rng)], CELL, 7.0)       # planted 1 m off, sd
+    assert lat.spacing == pytest.approx(tri, rel=0.04)
+    # rows 8 m apart, trees 2.5 m apart in the row (crowns touching along it)
+    chm = _crowns(_grid_points(2.5, 8.0, 0.0, 100.0, rng), 100.0, rng, radius=2.0)
+    lat = planting_lattice([chm], CELL, 4.0)
+    assert lat.spacing == pytest.approx(math.sqrt(2.5 * 8.0), rel=0.03)
+    assert sorted(lat.distances) == pytest.approx([2.5, 8.0], abs=0.3)
+    # the row distance beyond the search range (2 first spacings): no grid, not a wrong one
+    assert planting_lattice([chm], CELL, 3.0) is None
+
+
 def test_tiles_add_up_to_the_whole():
     rng = np.random.default_rng(4)
     chm = _crowns(_grid_points(7.0, 7.0, 0.0, 120.0, rng), 120.0, rng)
