@@ -424,12 +424,12 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
             feedback.pushWarning(message) if hasattr(feedback, "pushWarning") else feedback.reportError(message)
 
     def report_crown_scale(self, feedback, scale, text=None):
-        """Log the crown spacing a detection used (and the planting grid, when one showed)."""
+        """Log the crown spacing a detection used (and the planting grid, when that set it)."""
         if scale is None:
             return
         feedback.pushInfo((text or self.tr("Crown spacing estimated from the CHM: {0:.2f} m.")).format(
             scale.spacing))
         lattice = getattr(scale, "lattice_spacing", float("nan"))
-        if lattice == lattice:                      # not NaN
+        if lattice == lattice and abs(lattice - scale.spacing) <= 1e-6 * lattice:   # the grid set it
             feedback.pushInfo(self.tr("The canopy shows a planting grid: {0:.1f} m² per tree "
                                       "(a spacing of {1:.2f} m).").format(lattice ** 2, lattice))

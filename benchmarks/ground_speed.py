@@ -37,6 +37,7 @@ import csf_vs_reference as ref  # noqa: E402  (the official library's runner and
 
 WORKER = r"""
 import json, resource, sys, time
+import numpy as np
 sys.path.insert(0, {here!r})
 import csf_vs_reference as b
 import CSF, grove.core as core
@@ -44,9 +45,12 @@ which, npy, repeat = sys.argv[1], sys.argv[2], int(sys.argv[3])
 if which != "official":
     b.warm_up()
     if which.startswith("adaptive"):               # load the adaptive kernels too
+        from grove.core._compiled import jit as _jit
+        saved, _jit.MIN_WORK = _jit.MIN_WORK, 0     # a small cloud takes the compiled path too
         rng = np.random.default_rng(0)
         small = np.column_stack([rng.random(5000) * 30, rng.random(5000) * 30, rng.random(5000)])
         core.classify_ground(small, core.AdaptiveGround())
+        _jit.MIN_WORK = saved
 xyz = np.load(npy)
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
 times = []

@@ -415,8 +415,8 @@ palminventory: >-
   is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (pixels).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
-  the median scene and 0.89 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
-  reach 0.95. Median position error 0.16 m, median height error 0.15 m. The palm values are
+  the median scene and 0.92 in the worst (interlocking crowns at 60 points/m²); 98 % of the scenes
+  reach 0.95. Median position error 0.17 m, median height error 0.15 m. The palm values are
   not for forests: use grove:pouringtrees there. See docs/accuracy.md.</p><p>Reference: Kattenborn,
   T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single palm tree detection in plantations
   using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.</p>
@@ -486,7 +486,7 @@ pouringtrees: >-
   neighbours, so it is off by default.</dd><dt>Fragments (FRAGMENT_AREA, FRAGMENT_DISTANCE; advanced,
   default 0 = off and 0.5)</dt><dd>A crown smaller than FRAGMENT_AREA times <i>s</i>² whose top lies
   within FRAGMENT_DISTANCE times <i>s</i> of a higher, larger crown's top joins it (the fronds of a low
-  palm that rise above the minimum height around a centre below it). Palms 0.35 and 0.8.</dd><dt>Blob
+  palm that rise above the minimum height around a centre below it). Palms 0.35 and 0.6.</dd><dt>Blob
   markers (MARKER_SCALE; advanced, default 0 = off)</dt><dd>The maxima of the scale-normalised
   Laplacian of Gaussian of the CHM at sigma = MARKER_SCALE times <i>s</i> mark crowns: at about the
   crown radius over the square root of 2 such a blob holds a whole crown, arches round a central pit

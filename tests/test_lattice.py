@@ -55,13 +55,21 @@ def test_jittered_grid_and_hedgerows():
     pts = _grid_points(8.5, 8.5 * math.sqrt(3) / 2, 25.0, 100.0, rng, jitter=1.0, shear=4.25)
     lat = planting_lattice([_crowns(pts, 100.0, rng)], CELL, 7.0)       # planted 1 m off, sd
     assert lat.spacing == pytest.approx(tri, rel=0.04)
-    # rows 8 m apart, trees 2.5 m apart in the row (crowns touching along it)
-    chm = _crowns(_grid_points(2.5, 8.0, 0.0, 100.0, rng), 100.0, rng, radius=2.0)
+    # rows 8 m apart, trees 4 m apart in the row (crowns 4 m across)
+    chm = _crowns(_grid_points(4.0, 8.0, 0.0, 100.0, rng), 100.0, rng, radius=2.0)
     lat = planting_lattice([chm], CELL, 4.0)
-    assert lat.spacing == pytest.approx(math.sqrt(2.5 * 8.0), rel=0.03)
-    assert sorted(lat.distances) == pytest.approx([2.5, 8.0], abs=0.3)
+    assert lat.spacing == pytest.approx(math.sqrt(4.0 * 8.0), rel=0.03)
+    assert sorted(lat.distances) == pytest.approx([4.0, 8.0], abs=0.3)
     # the row distance beyond the search range (2 first spacings): no grid, not a wrong one
     assert planting_lattice([chm], CELL, 3.0) is None
+    # a hedgerow (trees 2.5 m apart, crowns merged along the row) and plain stripes are
+    # ridges of the autocorrelation, not planting positions: no grid
+    hedge = _crowns(_grid_points(2.5, 8.0, 0.0, 100.0, rng), 100.0, rng, radius=2.0)
+    assert planting_lattice([hedge], CELL, 4.0) is None
+    y = (np.arange(200) + 0.5) * CELL
+    stripes = np.tile((8 + 2 * np.cos(2 * np.pi * y / 8.0))[:, None], (1, 200))
+    stripes = stripes + rng.normal(0, 0.1, stripes.shape)
+    assert all(planting_lattice([stripes], CELL, s0) is None for s0 in (4.0, 5.0, 6.0, 8.0))
 
 
 def test_tiles_add_up_to_the_whole():
@@ -81,6 +89,9 @@ def test_random_stand_has_no_lattice():
     assert planting_lattice([chm], CELL, 6.5) is None
     assert planting_lattice([np.zeros((40, 40))], CELL, 6.5) is None   # no canopy
     assert planting_lattice([chm], CELL, float("nan")) is None
+    assert planting_lattice([np.full((50, 50), np.nan)], CELL, 6.5) is None   # all nodata
+    assert planting_lattice([chm[:20, :20]], CELL, 6.5) is None             # smaller than a window
+    assert planting_lattice([chm], CELL, 1e4) is None                       # a spacing off the map
 
 
 def test_crown_scale_uses_the_grid_of_young_palms():

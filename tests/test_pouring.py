@@ -411,3 +411,12 @@ def test_styles_load(tmp_path, grove_processing):
         assert layer.renderer().type() == renderer
     cats = {c.value() for c in layer.renderer().categories()}
     assert cats == {"detected", "omission", "commission"}
+
+
+def test_a_top_window_under_one_cell_suppresses_nothing():
+    # regression: a window radius under one cell has no neighbour cell (it divided by zero)
+    chm, g = crowns_chm(TREES)
+    smoothed = core.trees.smooth_chm(chm, 5)
+    seg, tops, values, _ = core.trees.pour(smoothed, 2.0, top_radius=0.4)
+    seg1, tops1, values1, _ = core.trees.pour(smoothed, 2.0, top_radius=0.0)
+    assert np.array_equal(tops, tops1) and np.array_equal(seg, seg1)

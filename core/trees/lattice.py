@@ -32,6 +32,9 @@ _MIN_ANGLE = 40.0
 #: the lattice's third vector (v1 - v2 or v1 + v2) must show at least this fraction of
 #: the weaker of the two first peaks (two chance peaks do not make a grid)
 _THIRD = 0.5
+#: halfway to a peak the autocorrelation must fall to this fraction of it: a peak on the
+#: flat ridge of continuous rows (hedgerows, row crops) is no planting position
+_DIP = 0.5
 
 
 @dataclass(frozen=True)
@@ -78,13 +81,14 @@ def _high_pass(c, cell, min_height, sigma_m):
 def _autocorrelation(tiles: Sequence[np.ndarray], cell: float, min_height: float, s0: float,
                      k: int):
     """Normalised autocorrelation (2k+1, 2k+1) of the high-passed tiles, summed over tiles."""
+    tiles = [t for t in tiles if np.shape(t)[0] > k and np.shape(t)[1] > k]
+    if not tiles:
+        return None
     num = np.zeros((2 * k + 1, 2 * k + 1))
     den = np.zeros_like(num)
     for t in tiles:
         z, w = _high_pass(np.asarray(t, np.float64), cell, min_height, 1.1 * s0)
         H, W = z.shape
-        if H <= k or W <= k:
-            continue
         shape = (2 * H, 2 * W)
         a = np.fft.fftshift(np.fft.irfft2(np.abs(np.fft.rfft2(z, s=shape)) ** 2, s=shape))
         m = np.fft.fftshift(np.fft.irfft2(np.abs(np.fft.rfft2(w, s=shape)) ** 2, s=shape))
@@ -107,7 +111,11 @@ def planting_lattice(tiles: Sequence[np.ndarray], cell: float, first_spacing: fl
     ``v1`` is the shortest of the peaks within 60 % of the strongest,
     ``v2`` the shortest peak at least 40 degrees off ``v1`` within 60 % of
     it, and the lattice is accepted only when its third vector (``v1 - v2``
-    or ``v1 + v2``) shows a peak of at least half the weaker of the two.
+    or ``v1 + v2``) shows a peak of at least half the weaker of the two,
+    when the autocorrelation halfway to ``v1`` and to ``v2`` falls to half
+    their peaks (the ridge of continuous rows has no planting positions),
+    and when no strong peak lies inside the cell (at ``(v1 +- v2) / 2``: the
+    cell would be smaller).  Otherwise None: no grid rather than a wrong one.
 
     Parameters
     ----------
@@ -129,7 +137,7 @@ def planting_lattice(tiles: Sequence[np.ndarray], cell: float, first_spacing: fl
     if not (first_spacing > 0 and math.isfinite(first_spacing)):
         return None
     s0 = float(first_spacing)
-    k = int(math.ceil(_SEARCH[1] * s0 * 1.5 / cell))
+    k = int(math.ceil(_SEARCH[1] * s0 * 1.5 / cell)) + 2    # v1 +- v2 (up to 2.83 s0) inside
     acf = _autocorrelation(tiles, cell, min_height, s0, k)
     if acf is None:
         return None
@@ -161,13 +169,20 @@ def planting_lattice(tiles: Sequence[np.ndarray], cell: float, first_spacing: fl
         return None
     v2, p2 = vec[best], float(val[best])
     cross = abs(v1[0] * v2[1] - v1[1] * v2[0])
-    third = 0.0
-    for v3 in (v1 - v2, v1 + v2):
-        col = int(round(v3[0] / cell)) + k
-        row = k - int(round(v3[1] / cell))
-        if 1 <= row < 2 * k and 1 <= col < 2 * k:
-            third = max(third, float(acf[row - 1:row + 2, col - 1:col + 2].max()))
-    if third < _THIRD * min(p1, p2):
-        return None
+
+    def at(v, near=True):
+        """The autocorrelation at offset ``v`` (m): the highest of its 3 x 3 cells, or its cell."""
+        col, row = int(round(v[0] / cell)) + k, k - int(round(v[1] / cell))
+        if not (1 <= row < 2 * k and 1 <= col < 2 * k):
+            return 0.0
+        return float(acf[row - 1:row + 2, col - 1:col + 2].max() if near else acf[row, col])
+
+    weaker = min(p1, p2)
+    if max(at(v1 - v2), at(v1 + v2)) < _THIRD * weaker:
+        return None                                  # no third vector: not a grid
+    if at(v1 / 2, False) > _DIP * p1 or at(v2 / 2, False) > _DIP * p2:
+        return None                                  # a ridge, not a peak (continuous rows)
+    if max(at((v1 + v2) / 2), at((v1 - v2) / 2)) >= _STRONG * weaker:
+        return None                                  # a peak inside the cell: it is smaller
     return Lattice(spacing=math.sqrt(cross), v1=(float(v1[0]), float(v1[1])),
                    v2=(float(v2[0]), float(v2[1])), strength=min(p1, p2))

@@ -193,7 +193,7 @@ class PouringParams:
         ``fragment_distance * s`` of a higher, larger crown's top is a
         fragment of it (the fronds of a low palm that rise above
         ``min_height`` around a centre below it) and joins it.  Default 0
-        (off); palms 0.35 and 0.8.
+        (off); palms 0.35 and 0.6.
     marker_scale : float
         Blob markers: sigma of the scale-normalised Laplacian of Gaussian as
         a fraction of the crown spacing ``s``; a top-window or shape merge of
@@ -503,7 +503,8 @@ _BLOB_WINDOW = 1.5         # a blob marker is the highest response within this m
 _BLOB_ITERATIONS = 6       # the blob check: at most this many steps of s = sqrt(A / N_blobs)
 _BLOB_TOLERANCE = 0.02     # ... until s changes by at most 2 %
 _BLOB_RANGE = (0.7, 0.87)  # ... and it is used only 13-30 % below the first estimate
-#: a planting lattice raises the spacing to its area per position, by at most this factor
+#: a planting lattice raises the spacing to its area per position when that is at most this
+#: factor above it (a larger grid is ignored)
 #: (never lowers it: where crowns interlock, crowns wider than the grid need the larger scale)
 _LATTICE_MAX_RAISE = 1.5
 
@@ -626,7 +627,8 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     Last of all, where the canopy shows a planting grid
     (:func:`~grove.core.trees.lattice.planting_lattice`: peaks of the CHM's
     autocorrelation), ``s`` is raised to the grid's ``sqrt(area per
-    position)`` when that is larger (by at most 1.5 times).  Under a closed
+    position)`` when that is larger, and only when it is at most 1.5 times
+    ``s`` (a larger grid is ignored).  Under a closed
     canopy ``sqrt(A / N)`` is exactly that area, so this is the same
     quantity measured where no crown can hide it: young palms whose fronds
     lie below ``min_height``, crowns that show as several maxima.  It never
