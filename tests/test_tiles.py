@@ -256,6 +256,8 @@ def test_rerun_skips_finished_tiles_and_redoes_missing_ones(scenes, client, palm
     again = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client,
                                  chm=str(tmp_path / "chm_again.vrt"))
     assert sorted(again.skipped) == sorted(first.tiles) and again.extra == first.extra
+    # the estate's crown scale was kept with the tiles: the rerun did not estimate it again
+    assert os.path.exists(os.path.join(folder, ".grove-tiles", "crown_scale.json"))
     os.unlink(tile_paths(folder, "palm", first.tiles[2])["marker"])
     third = palm_inventory_tiles(scenes["palm"], folder, params, tile_size=60, buffer=30, client=client,
                                  chm=str(tmp_path / "chm_third.vrt"))

@@ -22,7 +22,16 @@ from ..io.crs import units as crs_units
 from ..io.las import atomic_output
 from ..progress import as_monitor
 from .catalog import Catalog, read_catalog
-from .jobs import MARKERS, GroundJob, OrchardJob, PalmJob, signature_of, tile_paths
+from .jobs import (
+    MARKERS,
+    GroundJob,
+    OrchardJob,
+    PalmJob,
+    _write_marker,
+    done_summary,
+    signature_of,
+    tile_paths,
+)
 from .runner import ClusterParams, close, connect, run_jobs, run_tasks, worker_memory_limit
 from .tiling import Tiling, make_tiles, snap_length
 
@@ -462,33 +471,51 @@ def palm_inventory_tiles(inputs, folder: str, params=None, model_path: Optional[
             close(client, local)
 
 
+def _crown_scale_from(fields):
+    """A CrownScale from its marker's fields (None stays None; NaN is ``math.nan``)."""
+    if not fields:
+        return None
+    from ..trees.pouring import CrownScale
+
+    return CrownScale(**{k: (math.nan if isinstance(v, float) and v != v else v)
+                         for k, v in fields.items()})
+
+
 def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
               cluster, client, mon, log):
     scale = None
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
     if params.pouring.automatic and params.pouring.crown_scale is None and tiles:
         # one crown scale for the estate, estimated on its fullest tile by a worker, so that
-        # the smoothing and the windows agree on both sides of every seam
-        from dataclasses import replace
+        # the smoothing and the windows agree on both sides of every seam; kept in the output
+        # folder, so that a rerun of the same run does not estimate it again
+        from dataclasses import asdict, replace
 
         from .jobs import estate_crown_scale
 
+        marker = os.path.join(folder, MARKERS, "crown_scale.json")
+        done = done_summary(marker, sig)
         fullest = max(tiles, key=lambda t: t.expected_points)
-        job = PalmJob(tile=fullest, folder=folder, signature="", horizontal=units.horizontal,
-                      params=params, model_path=model_path)
-        future = client.submit(estate_crown_scale, job, pure=False)
-        while not future.done():
-            if mon.cancelled():
-                future.cancel()
-                mon.check()
-            time.sleep(0.1)
-        scale = future.result()
+        if done is not None:
+            scale = _crown_scale_from(done.get("crown_scale"))
+        else:
+            job = PalmJob(tile=fullest, folder=folder, signature="", horizontal=units.horizontal,
+                          params=params, model_path=model_path)
+            future = client.submit(estate_crown_scale, job, pure=False)
+            while not future.done():
+                if mon.cancelled():
+                    future.cancel()
+                    mon.check()
+                time.sleep(0.1)
+            scale = future.result()
+            _write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
         mon.report(0.1)
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))
             if log is not None:
-                log(f"crown spacing {scale.spacing:.2f} m (estimated on tile {fullest.name}), "
-                    "used by every tile")
+                log(f"crown spacing {scale.spacing:.2f} m ("
+                    + ("kept from the first run" if done is not None else
+                       f"estimated on tile {fullest.name}") + "), used by every tile")
     jobs = [PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
                     horizontal=units.horizontal, params=params, model_path=model_path, chm=bool(chm))
             for t in tiles]
