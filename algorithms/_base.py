@@ -429,7 +429,7 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
             return
         feedback.pushInfo((text or self.tr("Crown spacing estimated from the CHM: {0:.2f} m.")).format(
             scale.spacing))
-        lattice = getattr(scale, "lattice_spacing", float("nan"))
+        lattice = scale.lattice_spacing
         if lattice == lattice and abs(lattice - scale.spacing) <= 1e-6 * lattice:   # the grid set it
             feedback.pushInfo(self.tr("The canopy shows a planting grid: {0:.1f} m² per tree "
                                       "(a spacing of {1:.2f} m).").format(lattice ** 2, lattice))

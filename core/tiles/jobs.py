@@ -114,7 +114,8 @@ def done_summary(marker: str, signature: str) -> Optional[dict]:
     return data.get("summary")
 
 
-def _write_marker(path: str, signature: str, summary: dict) -> None:
+def write_marker(path: str, signature: str, summary: dict) -> None:
+    """Write a done-marker: ``signature`` and ``summary`` (read back by :func:`done_summary`)."""
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with atomic_output(path, suffix=".json") as tmp:
         with open(tmp, "w", encoding="utf-8") as fh:
@@ -360,7 +361,7 @@ def run_job(job) -> dict:
     t0 = time.perf_counter()
     summary = job.run()
     summary["seconds"] = time.perf_counter() - t0
-    _write_marker(paths["marker"], job.signature, summary)
+    write_marker(paths["marker"], job.signature, summary)
     return dict(summary, tile=job.tile.name, skipped=False)
 
 

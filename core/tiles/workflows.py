@@ -27,10 +27,10 @@ from .jobs import (
     GroundJob,
     OrchardJob,
     PalmJob,
-    _write_marker,
     done_summary,
     signature_of,
     tile_paths,
+    write_marker,
 )
 from .runner import ClusterParams, close, connect, run_jobs, run_tasks, worker_memory_limit
 from .tiling import Tiling, make_tiles, snap_length
@@ -508,7 +508,7 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                     mon.check()
                 time.sleep(0.1)
             scale = future.result()
-            _write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
+            write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
         mon.report(0.1)
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))

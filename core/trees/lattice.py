@@ -185,4 +185,4 @@ def planting_lattice(tiles: Sequence[np.ndarray], cell: float, first_spacing: fl
     if max(at((v1 + v2) / 2), at((v1 - v2) / 2)) >= _STRONG * weaker:
         return None                                  # a peak inside the cell: it is smaller
     return Lattice(spacing=math.sqrt(cross), v1=(float(v1[0]), float(v1[1])),
-                   v2=(float(v2[0]), float(v2[1])), strength=min(p1, p2))
+                   v2=(float(v2[0]), float(v2[1])), strength=weaker)

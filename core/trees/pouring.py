@@ -504,8 +504,8 @@ _BLOB_ITERATIONS = 6       # the blob check: at most this many steps of s = sqrt
 _BLOB_TOLERANCE = 0.02     # ... until s changes by at most 2 %
 _BLOB_RANGE = (0.7, 0.87)  # ... and it is used only 13-30 % below the first estimate
 #: a planting lattice raises the spacing to its area per position when that is at most this
-#: factor above it (a larger grid is ignored)
-#: (never lowers it: where crowns interlock, crowns wider than the grid need the larger scale)
+#: factor above it (a larger grid is ignored); it never lowers it (crowns wider than the grid,
+#: where they interlock, need the larger scale)
 _LATTICE_MAX_RAISE = 1.5
 
 
@@ -563,6 +563,11 @@ def _maxima(s, min_height, window_px=0.0, count_only=False):
     r = np.clip(np.round(rc[:, 0]).astype(np.int64), 0, s.shape[0] - 1)
     q = np.clip(np.round(rc[:, 1]).astype(np.int64), 0, s.shape[1] - 1)
     return r, q, np.asarray(ndimage.maximum(v, lab, idx), dtype=np.float64)
+
+
+def _scaled(f, *values):
+    """``values`` times ``f`` (the spacing and its height line raised together)."""
+    return tuple(v * f for v in values)
 
 
 def _neighbour_distance(smoothed, sigma_px, min_height, cell):
@@ -778,17 +783,15 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
             slope *= f_s
     nn = _neighbour_distance(smoothed, ladder[i] / cc, min_height, cc)
     if _SCALE_NN_FACTOR * nn > spacing:          # gaps between the crowns: area under-counts
-        f_s = _SCALE_NN_FACTOR * nn / spacing
-        spacing, intercept, slope = spacing * f_s, intercept * f_s, slope * f_s
+        spacing, intercept, slope = _scaled(_SCALE_NN_FACTOR * nn / spacing, spacing, intercept, slope)
     lat_spacing = math.nan
     if lattice:
         mon.check()
         lat = planting_lattice(tiles, cc, spacing, min_height)
         if lat is not None:
             lat_spacing = lat.spacing
-            if spacing < lat.spacing <= _LATTICE_MAX_RAISE * spacing:
-                f_s = lat.spacing / spacing          # the area per planting position
-                spacing, intercept, slope = spacing * f_s, intercept * f_s, slope * f_s
+            if spacing < lat.spacing <= _LATTICE_MAX_RAISE * spacing:   # the area per position
+                spacing, intercept, slope = _scaled(lat.spacing / spacing, spacing, intercept, slope)
     mon.report(1.0)
     return CrownScale(spacing=float(spacing), probe_sigma=float(ladder[i]), n_maxima=int(n),
                       canopy_area=area, intercept=intercept, slope=slope,
