@@ -83,6 +83,35 @@ class Monitor:
                        self.start + span * a, self.start + span * b)
 
 
+def run_polled(func, mon: Monitor, poll: float = 0.05):
+    """``func()`` on a worker thread, with ``mon`` checked every ``poll`` seconds.
+
+    For one long call into C code that releases the GIL and has no check
+    points of its own (a Delaunay triangulation): a cancel raises
+    :class:`~grove.core.CancelledError` within ``poll`` seconds, and the
+    worker finishes in the background with its result dropped.  An
+    exception of ``func`` is raised again here.
+    """
+    import threading
+
+    box = {}
+
+    def work():
+        try:
+            box["value"] = func()
+        except BaseException as exc:  # noqa: BLE001 (raised again on the caller's thread)
+            box["error"] = exc
+
+    thread = threading.Thread(target=work, name="grove-polled", daemon=True)
+    thread.start()
+    while thread.is_alive():
+        thread.join(poll)
+        mon.check()
+    if "error" in box:
+        raise box["error"]
+    return box["value"]
+
+
 def as_monitor(progress: ProgressCallback = None,
                is_cancelled: CancelCallback = None) -> Monitor:
     """Wrap the two optional callbacks (or pass a :class:`Monitor` through)."""

@@ -9,6 +9,7 @@ unchanged.  A few normal runs check that the progress is monotonic and
 reaches 100 %.
 """
 
+import faulthandler
 import hashlib
 import json
 import os
@@ -51,6 +52,9 @@ class ProgressFeedback:
                         self.cancelled_at = time.perf_counter()
                         self.cancelled_cpu = time.process_time()
                         self.cancel()
+                        if os.environ.get("GROVE_DEBUG_CANCEL"):
+                            # where a slow stop spends its time: every thread's stack each second
+                            faulthandler.dump_traceback_later(1.0, repeat=True)
 
             cls._cls = _Feedback
         return cls._cls(cancel_at)
@@ -265,6 +269,7 @@ def test_cancel_at_30_percent(alg, inputs, tmp_path, run_alg):
         f"{alg}: the progress never reached {CANCEL_AT} % (last {fb.seen[-1:]}, "
         f"error {error}); it ran {t1 - t0:.1f} s")
     cpu = time.process_time() - fb.cancelled_cpu
+    faulthandler.cancel_dump_traceback_later()
     if os.environ.get("GROVE_DEBUG_CANCEL"):
         print([(round(t - t0, 3), p) for t, p in fb.seen[-6:]])
     latency = t1 - fb.cancelled_at

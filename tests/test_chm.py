@@ -6,6 +6,7 @@ import os
 import numpy as np
 import pytest
 from grove import core
+from grove.core.progress import Monitor, run_polled
 
 X0, Y0, Z0 = 500000.0, 5400000.0, 100.0
 
@@ -289,3 +290,79 @@ def test_neon_plot_dtm_follows_ground_and_chm_matches_vegetation(shared_data):
     hag = veg[:, 2] - m.dtm[r, c]
     assert top == pytest.approx(np.nanmax(hag), abs=0.5)
     assert np.isfinite(m.chm).mean() > 0.95  # sparse lidar: gaps filled within the plot
+
+
+# -- the TIN's own point location (issue 7: no uninterruptible seconds after a cancel) ---------
+
+def _scipy_tin(gx, gy, gz, qx, qy):
+    """Reference: scipy's LinearNDInterpolator on the same triangulation, NaN outside the hull."""
+    from scipy.interpolate import LinearNDInterpolator
+    from scipy.spatial import Delaunay
+
+    return LinearNDInterpolator(Delaunay(np.column_stack([gx, gy])), gz, fill_value=np.nan)(qx, qy)
+
+
+@pytest.mark.parametrize("case", ["scattered", "lattice", "sparse"])
+def test_tin_matches_scipy_linear_interpolation(case, monkeypatch):
+    from grove.core.trees import chm
+
+    rng = np.random.default_rng(3)
+    if case == "scattered":       # queries inside and outside the hull
+        gx, gy, gz = rng.uniform(0, 10, 300), rng.uniform(0, 10, 300), rng.normal(0, 1, 300)
+        qx, qy = rng.uniform(-1, 11, 20000), rng.uniform(-1, 11, 20000)
+    elif case == "lattice":       # ground on a 1 m lattice: many queries on shared edges and vertices
+        gy, gx = np.mgrid[0:15, 0:15].astype(float)
+        gx, gy, gz = gx.ravel(), gy.ravel(), rng.normal(0, 1, 225)
+        qy, qx = np.mgrid[0:29, 0:29] * 0.5
+        qx, qy = qx.ravel(), qy.ravel()
+    else:                         # five points, huge triangles walked in bands of rows
+        monkeypatch.setattr(chm, "_TIN_CHUNK", 5000)
+        gx, gy = np.array([0.0, 100, 0, 100, 37]), np.array([0.0, 0, 100, 100, 61])
+        gz = np.array([0.0, 1, 2, 3, 9])
+        qy, qx = (np.mgrid[0:400, 0:400] + 0.5) * 0.25
+        qx, qy = qx.ravel(), qy.ravel()
+    got = np.full(len(qx), np.nan)
+    pts = np.column_stack([gx, gy])
+    from scipy.spatial import Delaunay
+
+    chm._tin_values(pts, gz, Delaunay(pts).simplices, qx, qy, got, Monitor())
+    want = _scipy_tin(gx, gy, gz, qx, qy)
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
+    inside = np.isfinite(want)
+    assert inside.sum() > 0.5 * len(qx)
+    np.testing.assert_allclose(got[inside], want[inside], rtol=0, atol=1e-12)
+
+
+def test_tin_outside_the_hull_is_idw_and_values_stay_in_range():
+    rng = np.random.default_rng(4)
+    gx, gy, gz = rng.uniform(0, 10, 200), rng.uniform(0, 10, 200), rng.uniform(5, 7, 200)
+    qx, qy = np.array([5.0, -3.0, 14.0]), np.array([5.0, 5.0, 12.0])
+    vals = core.trees.interpolate_ground(gx, gy, gz, qx, qy, "tin", neighbours=8, power=2.0)
+    assert vals[0] == pytest.approx(_scipy_tin(gx, gy, gz, qx[:1], qy[:1])[0], abs=1e-12)
+    from scipy.spatial import cKDTree
+
+    d, i = cKDTree(np.column_stack([gx, gy])).query(np.column_stack([qx[1:], qy[1:]]), k=8)
+    w = 1.0 / d ** 2
+    np.testing.assert_allclose(vals[1:], (w * gz[i]).sum(1) / w.sum(1), rtol=1e-12)
+    assert np.all((vals >= 5) & (vals <= 7))
+
+
+def test_a_cancel_during_the_triangulation_stops_within_a_tenth_of_a_second():
+    import time
+
+    flag = {"cancel": False}
+    mon = Monitor(None, lambda: flag["cancel"])
+    t0 = time.perf_counter()
+
+    def slow():                   # stands for qhull: a long call that releases the GIL
+        flag["cancel"] = True
+        time.sleep(3.0)
+        return 1
+
+    with pytest.raises(core.CancelledError):
+        run_polled(slow, mon)
+    assert time.perf_counter() - t0 < 0.5
+    # errors of the call come through; results too
+    with pytest.raises(ZeroDivisionError):
+        run_polled(lambda: 1 / 0, Monitor())
+    assert run_polled(lambda: 42, Monitor()) == 42

@@ -48,11 +48,11 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import CancelledError, InputError
 from ..io.crs import Units
 from ..io.las import PointCloud
 from ..io.raster import DEFAULT_GRID_BUDGET, GridSpec, snapped_grid
-from ..progress import as_monitor
+from ..progress import as_monitor, run_polled
 
 __all__ = [
     "CanopyHeightParams",
@@ -392,37 +392,149 @@ def interpolate_ground(gx: np.ndarray, gy: np.ndarray, gz: np.ndarray,
     from scipy.spatial import cKDTree
 
     mon = as_monitor(progress, is_cancelled)
-    out = np.empty(len(qx), dtype=np.float64)
+    out = np.full(len(qx), np.nan, dtype=np.float64)
     if len(qx) == 0:
         return out
-    tree = cKDTree(np.column_stack([gx, gy]))
-    tri = None
+    pts = np.column_stack([gx, gy])
+    tree = cKDTree(pts)
     if method == "tin" and len(gz) >= 3:
         from scipy.spatial import Delaunay
 
         try:
-            tri = Delaunay(np.column_stack([gx, gy]))
+            # qhull releases the GIL and has no check points: polled on a worker thread
+            simplices = run_polled(lambda: Delaunay(pts).simplices, mon)
+        except CancelledError:
+            raise
         except Exception:  # collinear or degenerate ground: IDW instead
-            tri = None
-    mon.step(0.3)
-    if tri is not None:
-        from scipy.interpolate import LinearNDInterpolator
-
-        interp = LinearNDInterpolator(tri, gz, fill_value=np.nan)
+            simplices = None
+        mon.step(0.3)
+        if simplices is not None:
+            _tin_values(pts, np.asarray(gz, dtype=np.float64), simplices, qx, qy, out,
+                        mon.sub(0.3, 0.9))
+    miss = np.flatnonzero(~np.isfinite(out))
     chunk = 50_000               # a cancel check every few hundredths of a second
-    n = len(qx)
-    for s in range(0, n, chunk):
-        e = min(s + chunk, n)
-        if tri is not None:
-            vals = interp(qx[s:e], qy[s:e])
-            miss = ~np.isfinite(vals)
-            if miss.any():
-                vals[miss] = _idw(tree, gz, qx[s:e][miss], qy[s:e][miss], neighbours, power)
-        else:
-            vals = _idw(tree, gz, qx[s:e], qy[s:e], neighbours, power)
-        out[s:e] = vals
-        mon.step(0.3 + 0.7 * e / n)
+    for s in range(0, len(miss), chunk):
+        part = miss[s:s + chunk]
+        out[part] = _idw(tree, gz, qx[part], qy[part], neighbours, power)
+        mon.step(0.9 + 0.1 * min(s + chunk, len(miss)) / len(miss))
+    mon.report(1.0)
     return out
+
+
+#: candidate (triangle, query) pairs examined per step of :func:`_tin_values`
+_TIN_CHUNK = 1_000_000
+
+
+def _tin_values(pts, z, simplices, qx, qy, out, mon):
+    """Linear interpolation of ``z`` on the triangles at the query points, into ``out``.
+
+    Parameters
+    ----------
+    pts : ndarray of shape ``(G, 2)``
+        Triangle vertices.
+    z : ndarray of shape ``(G,)``
+    simplices : ndarray of shape ``(T, 3)``
+        Vertex indices of the triangles (a Delaunay triangulation).
+    qx, qy : ndarray of shape ``(Q,)``
+    out : ndarray of shape ``(Q,)``, float64
+        Set where a query lies in a triangle (its boundary included); left
+        alone elsewhere (outside the convex hull).
+    mon : Monitor
+
+    The queries are hashed into square bins of about one query each; every
+    triangle tests the queries of the bins its bounding box touches, in
+    steps of at most :data:`_TIN_CHUNK` candidates with a cancel check
+    between them.  The same values as ``scipy.interpolate.
+    LinearNDInterpolator`` to rounding, without its barycentric transforms
+    (one LAPACK call per triangle, seconds for a large cloud, and much
+    longer when BLAS threads share busy cores).
+    """
+    q = len(qx)
+    x0, y0 = float(qx.min()), float(qy.min())
+    span = max(float(qx.max()) - x0, float(qy.max()) - y0, 1e-9)
+    area = max((float(qx.max()) - x0) * (float(qy.max()) - y0), span * span / q)
+    h = max(math.sqrt(area / q), span * 1e-7)          # bin side: about one query per bin
+    qcol = np.floor((qx - x0) / h).astype(np.int64)
+    qbin = np.floor((qy - y0) / h).astype(np.int64)
+    nbx, nby = int(qcol.max()) + 1, int(qbin.max()) + 1
+    qbin *= nbx
+    qbin += qcol
+    del qcol
+    order = np.argsort(qbin, kind="stable")
+    sbin = qbin[order]
+    del qbin
+
+    nb = nbx * nby
+    first = np.zeros(nb + 1, dtype=np.int64)          # queries of bin i: order[first[i]:first[i + 1]]
+    np.cumsum(np.bincount(sbin, minlength=nb), out=first[1:])
+    del sbin
+
+    a, b, c = simplices[:, 0], simplices[:, 1], simplices[:, 2]
+    xa, ya, xb, yb, xc, yc = pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[c, 0], pts[c, 1]
+    denom = (yb - yc) * (xa - xc) + (xc - xb) * (ya - yc)
+    scale = np.maximum(np.abs(xa - xc) + np.abs(ya - yc), np.abs(xb - xc) + np.abs(yb - yc))
+    good = np.abs(denom) > 1e-12 * scale * scale
+    denom[~good] = 1.0
+    # barycentric coordinates of (px, py) relative to vertex c: l1 = u1·dx + v1·dy, l2 = u2·dx + v2·dy
+    u1, v1 = (yb - yc) / denom, (xc - xb) / denom
+    u2, v2 = (yc - ya) / denom, (xa - xc) / denom
+    za, zb, zc = z[a], z[b], z[c]
+    c0 = np.clip(np.floor((np.minimum(np.minimum(xa, xb), xc) - x0) / h), 0, nbx - 1).astype(np.int64)
+    c1 = np.clip(np.floor((np.maximum(np.maximum(xa, xb), xc) - x0) / h), -1, nbx - 1).astype(np.int64)
+    r0 = np.clip(np.floor((np.minimum(np.minimum(ya, yb), yc) - y0) / h), 0, nby - 1).astype(np.int64)
+    r1 = np.clip(np.floor((np.maximum(np.maximum(ya, yb), yc) - y0) / h), -1, nby - 1).astype(np.int64)
+    del xa, ya, xb, yb, a, b, c, scale
+    bw = np.maximum(c1 - c0 + 1, 0)
+    nbins = np.where(good, bw * np.maximum(r1 - r0 + 1, 0), 0)
+    eps = 100 * np.finfo(np.float64).eps               # LinearNDInterpolator's tolerance
+    tri_ids = np.flatnonzero(nbins)
+    ends = np.cumsum(nbins[tri_ids])
+    total = int(ends[-1]) if len(ends) else 0
+    start = 0
+    while start < len(tri_ids):
+        done_before = int(ends[start - 1]) if start else 0
+        stop = int(np.searchsorted(ends, done_before + _TIN_CHUNK, side="right"))
+        stop = max(stop, start + 1)
+        t = tri_ids[start:stop]
+        # (triangle, bin) pairs; a huge triangle alone is walked a band of rows at a time
+        for t_part, row_lo, row_hi in _bands(t, nbins, bw, r0, r1):
+            n = bw[t_part] * (row_hi - row_lo + 1)
+            k = np.repeat(np.arange(len(t_part)), n)
+            off = np.arange(len(k)) - np.repeat(np.cumsum(n) - n, n)
+            w = bw[t_part][k]
+            bins = (row_lo[k] + off // w) * nbx + c0[t_part][k] + off % w
+            lo = first[bins]
+            cnt = first[bins + 1] - lo
+            has = cnt > 0
+            tk, lo, cnt = t_part[k[has]], lo[has], cnt[has]
+            if cnt.max(initial=0) == 1:
+                qi, tq = order[lo], tk
+            else:
+                k2 = np.repeat(np.arange(len(tk)), cnt)
+                qi = order[lo[k2] + np.arange(len(k2)) - np.repeat(np.cumsum(cnt) - cnt, cnt)]
+                tq = tk[k2]
+            dx, dy = qx[qi] - xc[tq], qy[qi] - yc[tq]
+            l1 = u1[tq] * dx + v1[tq] * dy
+            l2 = u2[tq] * dx + v2[tq] * dy
+            l3 = 1.0 - l1 - l2
+            inside = (l1 >= -eps) & (l2 >= -eps) & (l3 >= -eps)
+            tq = tq[inside]
+            out[qi[inside]] = l1[inside] * za[tq] + l2[inside] * zb[tq] + l3[inside] * zc[tq]
+            mon.check()
+        start = stop
+        mon.step(int(ends[stop - 1]) / max(total, 1))
+
+
+def _bands(t, nbins, bw, r0, r1):
+    """Split triangles ``t`` into (triangles, first row, last row) pieces of at most
+    :data:`_TIN_CHUNK` bins: all of them at once, or a single huge one in bands."""
+    if len(t) > 1 or nbins[t[0]] <= _TIN_CHUNK:
+        yield t, r0[t], r1[t]
+        return
+    rows = max(1, _TIN_CHUNK // int(bw[t[0]]))
+    for lo in range(int(r0[t[0]]), int(r1[t[0]]) + 1, rows):
+        hi = min(lo + rows - 1, int(r1[t[0]]))
+        yield t, np.array([lo]), np.array([hi])
 
 
 def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
