@@ -215,6 +215,11 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     result = palm_run               # default parameters, 60 m tiles, 30 m buffer, the CHM mosaic
     # one crown scale for the estate, estimated on its fullest tile and used by every tile
     scale = result.extra["crown_scale"]
+    # the fullest tile ran first, once, on its own estimate, and handed it to the others
+    assert sorted(result.summaries) == sorted(result.tiles)
+    setters = [s for s in result.summaries.values() if s.get("crown_scale")]
+    assert len(setters) == len(result.tiles)
+    assert all(s["crown_scale"]["spacing"] == scale.spacing for s in setters)
     whole = read_cloud(scenes["palm_whole"])
     free = trees.palm_inventory_cloud(whole, params).trees
     assert scale.spacing == pytest.approx(free.crown_scale.spacing, rel=0.1)

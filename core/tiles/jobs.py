@@ -306,8 +306,10 @@ class PalmJob(_Job):
                   crown_area=det.crown_area[idx], crown_diameter=det.crown_diameter[idx],
                   crowns=det.crowns[idx], corrected=det.corrected[idx].sum(axis=1).astype(np.int32),
                   local_id=det.tree_id[idx])
+        scale = det.crown_scale
         summary.update(trees=int(idx.size), ground_source=result.ground_source,
-                       notes=list(result.notes))
+                       notes=list(result.notes),
+                       crown_scale=asdict(scale) if scale is not None and scale.valid else None)
         if self.chm:
             g = result.chm.grid
             target = core_grid(self.tile, self.params.resolution).scaled(1.0 / self.horizontal) \
@@ -317,32 +319,6 @@ class PalmJob(_Job):
             write_height_raster(self.paths["chm"], values, target, crs, "canopy height")
             summary["chm_nodata"] = HEIGHT_NODATA
         return summary
-
-
-def estate_crown_scale(job: "PalmJob", progress=None, is_cancelled=None):
-    """The crown scale estimated on one tile's canopy height model (buffer included).
-
-    The tiled palm inventory runs it on the estate's fullest tile before the
-    other jobs and hands the value to every tile
-    (:attr:`~grove.core.trees.PouringParams.crown_scale`), so that the
-    smoothing and the windows are the same on both sides of every seam.
-    None when the tile has no points or too few crowns.
-    """
-    from ..trees import palm_inventory_cloud
-
-    cloud = job.read(COORDINATES)
-    if cloud is None or cloud.n == 0:
-        return None
-    model = None
-    if job.model_path:
-        from ..classify import load_model
-
-        model = load_model(job.model_path)
-    # the whole chain on the tile (it runs in metres whatever the CRS): its crown scale
-    det = palm_inventory_cloud(cloud, job.params, model=model, progress=progress,
-                               is_cancelled=is_cancelled).trees
-    scale = det.crown_scale
-    return scale if scale is not None and scale.valid else None
 
 
 def run_job(job) -> dict:

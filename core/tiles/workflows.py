@@ -229,7 +229,12 @@ def _check_memory(kind, tiles, tiling, limit, cells):
 
 
 def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, check_paths,
-         after=None, crs=None):
+         after=None, crs=None, first=None):
+    """Run ``jobs`` and gather a :class:`TilesResult` over ``tiles``.
+
+    ``first`` holds the summaries of tiles already run in this run (the palm
+    inventory's fullest tile, which sets the estate's crown scale).
+    """
     own = client is None
     local = None
     if own:
@@ -241,8 +246,10 @@ def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, ch
                 f"about {need / 1024 ** 3:.2f} GiB per tile at most.")
         run = run_jobs(jobs, cluster, client=client, progress=mon.sub(0.0, 0.9 if after else 1.0),
                        log=log)
+        summaries = dict(first or {}, **run.summaries)
+        summaries = {t.name: summaries[t.name] for t in tiles if t.name in summaries}
         result = TilesResult(folder=folder, tiles=[t.name for t in tiles], tile_size=tiling.tile_size,
-                             buffer=tiling.buffer, summaries=run.summaries, skipped=run.skipped,
+                             buffer=tiling.buffer, summaries=summaries, skipped=run.skipped,
                              seconds=run.seconds, crs=crs)
         result.points = result.total("points")
         if run.failed:
@@ -485,13 +492,15 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
               cluster, client, mon, log):
     scale = None
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
+    first = {}
     if params.pouring.automatic and params.pouring.crown_scale is None and tiles:
-        # one crown scale for the estate, estimated on its fullest tile by a worker, so that
-        # the smoothing and the windows agree on both sides of every seam; kept in the output
-        # folder, so that a rerun of the same run does not estimate it again
+        # one crown scale for the estate, so that the smoothing and the windows agree on both
+        # sides of every seam: the fullest tile runs first, on its own estimate (its canopy
+        # height model, buffer included), and hands that estimate to every other tile; it is
+        # kept in the output folder, so that a rerun of the same run does not estimate it again
         from dataclasses import asdict, replace
 
-        from .jobs import estate_crown_scale
+        from .jobs import run_job
 
         marker = os.path.join(folder, MARKERS, "crown_scale.json")
         done = done_summary(marker, sig)
@@ -499,16 +508,22 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
         if done is not None:
             scale = _crown_scale_from(done.get("crown_scale"))
         else:
-            job = PalmJob(tile=fullest, folder=folder, signature="", horizontal=units.horizontal,
-                          params=params, model_path=model_path)
-            future = client.submit(estate_crown_scale, job, pure=False)
+            job = PalmJob(tile=fullest, folder=folder, signature=signature_of(sig, fullest.name, bool(chm)),
+                          horizontal=units.horizontal, params=params, model_path=model_path,
+                          chm=bool(chm))
+            future = client.submit(run_job, job, pure=False)
             while not future.done():
                 if mon.cancelled():
                     future.cancel()
                     mon.check()
                 time.sleep(0.1)
-            scale = future.result()
+            summary = future.result()
+            if not summary.get("skipped"):        # run now, not kept from an interrupted run
+                first[fullest.name] = summary
+            scale = _crown_scale_from(summary.get("crown_scale"))
             write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
+            if log is not None:
+                log(f"Tile {fullest.name} done first: it sets the estate's crown scale.")
         mon.report(0.1)
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))
@@ -518,7 +533,7 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                        f"estimated on tile {fullest.name}") + "), used by every tile")
     jobs = [PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
                     horizontal=units.horizontal, params=params, model_path=model_path, chm=bool(chm))
-            for t in tiles]
+            for t in tiles if t.name not in first]
     paths = [c.path for c in catalog.files] + [folder] + ([model_path] if model_path else [])
 
     def after(client, result, sub):
@@ -530,7 +545,7 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
 
     result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
                   mon.sub(0.1 if scale is not None else 0.02, 1.0), log, paths, after if chm else None,
-                  catalog.crs)
+                  catalog.crs, first=first)
     result.extra["trees"] = result.total("trees")
     result.extra["crown_scale"] = params.pouring.crown_scale
     result.extra["ground_sources"] = sorted({s.get("ground_source") for s in result.summaries.values()
