@@ -246,9 +246,9 @@ def uas_pnw():
             g = core.GridSpec(float(gx), float(gy), cell,
                               int(math.ceil((xyz[:, 0].max() - gx) / cell)) + 1,
                               int(math.ceil((gy - xyz[:, 1].min()) / cell)) + 1)
-            chm = core.rasterize_max(xyz[:, 0], xyz[:, 1], xyz[:, 2], g)
+            chm = core.trees.rasterize_max(xyz[:, 0], xyz[:, 1], xyz[:, 2], g)
             occ = np.isfinite(chm)
-            chm = core.fill_gaps(chm, ndimage.binary_dilation(occ, iterations=3) & ~occ)
+            chm = core.trees.fill_gaps(chm, ndimage.binary_dilation(occ, iterations=3) & ~occ)
             os.makedirs(CACHE, exist_ok=True)
             np.savez_compressed(cp, chm=np.maximum(chm, 0).astype(np.float32), grid=_grid_array(g))
         d = np.load(cp)

@@ -374,8 +374,9 @@ palminventory: >-
   closer than the distance to a higher top are one crown unless the saddle between them is deeper than
   the prominence (the former palm rule, 4 m; replaced by the shape rule).</dd><dt>Top depth (TOP_DEPTH;
   m, default 0.75, advanced)</dt><dd>The tree position is the centroid of the crown cells within this
-  height below the top on the smoothed surface (the centre of a palm's ring of fronds rather than one
-  frond); 0 = the highest cell.</dd><dt>Ray-based
+  height below the top on the smoothed surface that connect to the highest one (the centre of a palm's
+  ring of fronds rather than one frond; two tops in one crown do not put the tree between them); 0 =
+  the highest cell.</dd><dt>Ray-based
   crown correction (default on) and its thresholds (SADDLE_RISE, RADIUS_TOLERANCE, MIN_BORDER_ANGLE;
   advanced)</dt><dd>From each top <i>N</i> rays run outwards until they leave the tree's segment,
   reach the maximum radius, or cross a saddle (the smoothed height rises again by more than <b>0.5
@@ -415,7 +416,7 @@ palminventory: >-
   is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (pixels).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
-  the median scene and 0.92 in the worst (interlocking crowns at 60 points/m²); 98 % of the scenes
+  the median scene and 0.92 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
   reach 0.95. Median position error 0.17 m, median height error 0.15 m. The palm values are
   not for forests: use grove:pouringtrees there. See docs/accuracy.md.</p><p>Reference: Kattenborn,
   T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single palm tree detection in plantations
@@ -457,8 +458,9 @@ pouringtrees: >-
   top is one tree.</dd><dt>Merge distance / prominence (MERGE_DISTANCE, MERGE_PROMINENCE; m, default
   0 = off / 2, advanced)</dt><dd>Tops closer than the distance to a higher top are one crown unless
   the saddle between them is deeper than the prominence.</dd><dt>Top depth (TOP_DEPTH; m, default 0.5, advanced)</dt><dd>The
-  tree position is the centroid of the crown cells within this height below the smoothed top (the
-  centre of a palm's ring of fronds rather than one frond); 0 = the highest cell.</dd><dt>Ray-based
+  tree position is the centroid of the crown cells within this height below the smoothed top that
+  connect to the highest one (the centre of a palm's ring of fronds rather than one frond; two tops in
+  one crown do not put the tree between them); 0 = the highest cell.</dd><dt>Ray-based
   crown correction (default on) and its thresholds (SADDLE_RISE, RADIUS_TOLERANCE, MIN_BORDER_ANGLE;
   advanced)</dt><dd>From each top <i>N</i> rays run outwards until they leave the tree's segment,
   reach the maximum radius, or cross a saddle (the smoothed height rises again by more than <b>0.5
@@ -502,8 +504,8 @@ pouringtrees: >-
   (SMOOTHING_USED, pixels; the automatic one when SMOOTHING_SIZE is 0). No top above the minimum height
   gives empty outputs and a warning.</p><h3>Accuracy</h3><p>With the defaults, mapping accuracy
   (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.289,
-  lidR's MixedConifer (205 trees) 0.678, UAS PNW clips (108 analyst tops) recall 0.796; the best
-  lidR-style local-maximum filter tried reached 0.302, 0.694 and 0.880.</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
+  lidR's MixedConifer (205 trees) 0.675, UAS PNW clips (108 analyst tops) recall 0.796; the best
+  lidR-style local-maximum filter tried reached 0.302, 0.691 and 0.880.</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
   from above. Too little smoothing splits crowns with several maxima (palm fronds, broadleaf crowns);
   too much merges small trees next to tall ones.</p><p>References: Weinacker, H., Koch, B. & Weinacker,
   R. (2004), TreesVis: a software system for simultaneous 3D-real-time visualisation of DTM, DSM,

@@ -420,3 +420,26 @@ def test_a_top_window_under_one_cell_suppresses_nothing():
     seg, tops, values, _ = core.trees.pour(smoothed, 2.0, top_radius=0.4)
     seg1, tops1, values1, _ = core.trees.pour(smoothed, 2.0, top_radius=0.0)
     assert np.array_equal(tops, tops1) and np.array_equal(seg, seg1)
+
+
+def test_position_comes_from_the_top_region_around_the_highest_cell():
+    """Two tops in one segment (palms merged across a shallow saddle): the tree stands on the
+    higher one, not halfway between them where no palm is."""
+    from grove.core.trees.pouring import _top_centroids
+
+    yy, xx = np.mgrid[0:21, 0:41].astype(float)
+    s = np.maximum(10.0 - 0.1 * np.hypot(xx - 10, yy - 10) ** 2,
+                   9.8 - 0.1 * np.hypot(xx - 30, yy - 10) ** 2)
+    s = np.maximum(s, 9.0 - 0.0 * xx).astype(np.float32)   # a plateau 1 m down joins them
+    seg = np.ones(s.shape, np.int32)
+    top = np.array([[10.0, 10.0]])
+    rc = _top_centroids(seg, s, top, np.array([10.0]), 0.75)
+    # cells within 0.75 m of the top: a disc of radius sqrt(7.5) around (10, 10) and one of
+    # radius sqrt(5.5) around (10, 30) (the plateau is 1 m down); the first alone is centred
+    # on its pixel centre (the old rule, both discs, gave column 20.5)
+    assert rc[0] == pytest.approx([10.5, 10.5])
+    # a single top region still gives its centroid (an asymmetric crown keeps its centre)
+    s2 = np.where(xx < 20, s, 0).astype(np.float32)
+    s2[10, 11:14] = 10.0                                      # a ridge east of the top
+    rc2 = _top_centroids(seg, s2, top, np.array([10.0]), 0.75)
+    assert rc2[0, 0] == pytest.approx(10.5) and rc2[0, 1] > 10.5

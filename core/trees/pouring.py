@@ -1427,6 +1427,9 @@ def _label_max(values, labels, n):
     return out
 
 
+_TOP_COMPONENT = True
+
+
 def _top_centroids(seg, s, top_rc, top_value, depth):
     """Centroid (pixel coordinates) of each segment's cells within ``depth`` of its top.
 
@@ -1440,6 +1443,22 @@ def _top_centroids(seg, s, top_rc, top_value, depth):
     lab = flat[idx]
     near = s.ravel()[idx] >= (top_value[lab - 1] - depth)
     idx, lab = idx[near], lab[near]
+    if _TOP_COMPONENT and len(idx):
+        # only the part of the top region around the highest cell: two tops of one segment
+        # (palms merged across a shallow saddle) would put the tree between them
+        from scipy import ndimage
+
+        mask = np.zeros(H * W, dtype=bool)
+        mask[idx] = True
+        comp, _nc = ndimage.label(mask.reshape(H, W), structure=np.ones((3, 3), bool))
+        comp = comp.ravel()
+        vals = s.ravel()[idx]
+        o = np.lexsort((-vals, lab))                  # per segment, its highest near cell first
+        first = np.r_[True, lab[o][1:] != lab[o][:-1]]
+        top_comp = np.zeros(n + 1, dtype=comp.dtype)
+        top_comp[lab[o][first]] = comp[idx[o][first]]
+        keep = comp[idx] == top_comp[lab]
+        idx, lab = idx[keep], lab[keep]
     r, c = np.divmod(idx, W)
     cnt = np.bincount(lab, minlength=n + 1)[1:].astype(np.float64)
     mr = np.bincount(lab, weights=r + 0.5, minlength=n + 1)[1:] / np.maximum(cnt, 1)
