@@ -162,8 +162,8 @@ def map_outputs(alg, parameters, context, inputs):
 #: name, label, default, minimum, advanced, PouringParams field
 POURING_PARAMS = [
     ("SMOOTHING_SIZE", QT_TRANSLATE_NOOP("GroveAlgorithm",
-                                         "Gaussian smoothing window (pixels; sigma = window / 6; 0 = automatic)"),
-     11.0, 0.0, False, "smoothing_size"),
+                                         "Gaussian smoothing window (m; sigma = window / 6; 0 = automatic)"),
+     2.75, 0.0, False, "smoothing_window"),
     ("MIN_HEIGHT", QT_TRANSLATE_NOOP("GroveAlgorithm", "Minimum tree height (m)"), 3.5, None, False, "min_height"),
     ("MAX_CROWN_RADIUS", QT_TRANSLATE_NOOP("GroveAlgorithm", "Maximum crown radius (m; 0 = automatic)"), 7.0, 0.0,
      False, "max_crown_radius"),

@@ -86,7 +86,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
             createByDefault=False))
         self.addOutput(QgsProcessingOutputNumber(self.TREE_COUNT, self.tr("Number of palms")))
         self.addOutput(QgsProcessingOutputNumber(
-            self.SMOOTHING_USED, self.tr("Gaussian smoothing window used (pixels)")))
+            self.SMOOTHING_USED, self.tr("Gaussian smoothing window used (m)")))
         self.addOutput(QgsProcessingOutputString(self.GROUND_SOURCE, self.tr("Ground from")))
 
     def execute(self, parameters, context, feedback):
@@ -97,6 +97,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
 
         inp = self.input_path(parameters, self.INPUT, context)
         params = palm_params_from(self, parameters, context)
+        self.check_smoothing(feedback, params.pouring)
         chm_path = raster_output(self, parameters, self.OUTPUT_CHM, context, [inp])
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         model = None
@@ -118,8 +119,8 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         det = result.trees
         feedback.pushInfo(self.tr("{0} of {1} points used; ground from {2}; {3} palms.").format(
             result.n_used, result.n_input, result.ground_source, len(det)))
-        feedback.pushInfo(self.tr("Gaussian window {0:.1f} px (sigma {1:.2f} px).").format(
-            det.smoothing_used, trees.smoothing_sigma(det.smoothing_used)))
+        feedback.pushInfo(self.tr("Gaussian window {0:.2f} m (sigma {1:.2f} m).").format(
+            det.smoothing_window_used, det.smoothing_window_used / 6))
         self.report_crown_scale(feedback, det.crown_scale)
         if len(det) == 0:
             self.warn(feedback, self.tr(
@@ -128,7 +129,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
                 params.pouring.min_height))
         mon.check()
         results = {self.TREE_COUNT: len(det), self.GROUND_SOURCE: result.ground_source,
-                   self.SMOOTHING_USED: float(det.smoothing_used)}
+                   self.SMOOTHING_USED: float(det.smoothing_window_used)}
         self.step(feedback, self.tr("Writing the outputs"))
         with io.all_or_nothing() as written:
             if chm_path:

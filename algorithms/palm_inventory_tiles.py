@@ -86,6 +86,7 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
 
         inputs, folder, tile_size, buffer, cluster = tile_settings(self, parameters, context)
         params = palm_params_from(self, parameters, context)
+        self.check_smoothing(feedback, params.pouring)
         chm = raster_destination(self, parameters, self.OUTPUT_CHM, context)
         model = self.parameterAsFile(parameters, self.MODEL, context) or None
         if model:

@@ -47,7 +47,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
             createByDefault=False))
         self.addOutput(QgsProcessingOutputNumber(self.TREE_COUNT, self.tr("Number of trees")))
         self.addOutput(QgsProcessingOutputNumber(
-            self.SMOOTHING_USED, self.tr("Gaussian smoothing window used (pixels)")))
+            self.SMOOTHING_USED, self.tr("Gaussian smoothing window used (m)")))
 
     def execute(self, parameters, context, feedback):
         from .. import core
@@ -59,6 +59,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
                                           "layer, for example the output of 'Canopy height model'."))
         band = self.parameterAsInt(parameters, self.BAND, context) or 1
         params = pouring_params_from(self, parameters, context)
+        self.check_smoothing(feedback, params)
         path = layer.source().split("|")[0]
         seg_path = self.parameterAsOutputLayer(parameters, self.OUTPUT_SEGMENTS, context)
         if seg_path:
@@ -67,8 +68,8 @@ class PouringTreesAlgorithm(GroveAlgorithm):
         self.units_of(crs, feedback, self.tr("canopy height model"))
         mon = self.monitor(feedback)
         det, wkt = trees.detect_trees_raster(path, band, params, progress=mon.sub(0.02, 0.95))
-        feedback.pushInfo(self.tr("CHM: {0} x {1} cells; Gaussian window {2:.1f} px (sigma {3:.2f} px).").format(
-            det.grid.width, det.grid.height, det.smoothing_used, trees.smoothing_sigma(det.smoothing_used)))
+        feedback.pushInfo(self.tr("CHM: {0} x {1} cells; Gaussian window {2:.2f} m (sigma {3:.2f} m).").format(
+            det.grid.width, det.grid.height, det.smoothing_window_used, det.smoothing_window_used / 6))
         self.report_crown_scale(feedback, det.crown_scale)
         if len(det) == 0:
             self.warn(feedback, self.tr(
@@ -79,7 +80,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
             feedback.pushInfo(self.tr("{0} trees; {1} maxima merged into higher crowns; {2:.1f} % "
                                       "of the rays corrected.").format(
                 len(det), det.n_merged, 100.0 * float(det.corrected.mean())))
-        results = {self.TREE_COUNT: len(det), self.SMOOTHING_USED: float(det.smoothing_used)}
+        results = {self.TREE_COUNT: len(det), self.SMOOTHING_USED: float(det.smoothing_window_used)}
         write_detection_outputs(self, det, parameters, context, feedback, crs or wkt, results,
                                 self.OUTPUT_TREES, self.OUTPUT_CROWNS, self.OUTPUT_SEGMENTS)
         return results

@@ -116,7 +116,7 @@ def plantations(seeds, size):
                "time_s": t_grove}
         chm = res.chm
         t0 = time.perf_counter()
-        bxy, bh = lmf(chm.chm, chm.grid, core.PALM_PARAMS.smoothing_size)
+        bxy, bh = lmf(chm.chm, chm.grid, core.PALM_PARAMS.smoothing_window / chm.grid.cell)
         row["lmf_time_s"] = time.perf_counter() - t0
         b = core.match_trees(ref, bxy, RADIUS, t["height"], bh)
         row.update(lmf_ma=b.mapping_accuracy, lmf_om=b.omission, lmf_com=b.commission,
@@ -201,7 +201,7 @@ def real_data():
             if ref_h is not None:
                 heights += list(r.dh)
             t0 = time.perf_counter()
-            bxy, bh = lmf(m.chm, m.grid, p.smoothing_size)
+            bxy, bh = lmf(m.chm, m.grid, p.smoothing_window / m.grid.cell)
             t_lmf += time.perf_counter() - t0
             b = core.match_trees(ref, bxy, RADIUS)
             tot["lmf"] += (b.n_reference, b.n_detected, b.detected)
@@ -290,7 +290,7 @@ def _speed_child(which, path):
     base = _hwm_mb()
     t0 = time.perf_counter()
     if which == "lmf":
-        n = len(lmf(chm, grid, core.PALM_PARAMS.smoothing_size)[0])
+        n = len(lmf(chm, grid, core.PALM_PARAMS.smoothing_window / grid.cell)[0])
     else:
         n = len(core.detect_trees(chm, grid, core.PALM_PARAMS if which == "palm" else core.PouringParams()))
     dt = time.perf_counter() - t0

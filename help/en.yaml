@@ -355,13 +355,13 @@ palminventory: >-
   codes of the model's labels are palms (they alone build the canopy surface) and ground (the terrain);
   comma lists. Set them when the model was trained on other codes, for example PALM_CLASSES=3 for a model
   trained on "1,2,3" with the palms in class 3. Without a model, GROUND_CLASSES says which existing classes
-  of the cloud are ground.</dd><dt>Gaussian smoothing window (pixels,
+  of the cloud are ground.</dd><dt>Gaussian smoothing window (m,
   default 0 = automatic)</dt><dd>The canopy height model is smoothed with a Gaussian whose window of this many
-  pixels spans ±3 sigma: <b>sigma = window / 6</b> pixels. <b>0 (default): automatic</b>, sigma =
-  SMOOTHING_SCALE (0.12) times the crown spacing, e.g. 0.9 m for palms 8 m apart; the window used is
-  reported (SMOOTHING_USED). A number fixes it (20 px at 0.25 m, sigma 0.83 m, is the paper's palm
-  setting); 1 = no smoothing. Smoothing removes the small maxima of fronds; too much merges
-  neighbouring palms.</dd><dt>Minimum
+  metres spans ±3 sigma: <b>sigma = window / 6</b>, the same at every resolution. <b>0 (default):
+  automatic</b>, sigma = SMOOTHING_SCALE (0.12) times the crown spacing, e.g. 0.9 m for palms 8 m
+  apart; the window used is reported (SMOOTHING_USED, m). A number fixes it (5 m, sigma 0.83 m, is
+  the paper's palm setting of 20 px at 0.25 m); a window of one cell or less = no smoothing.
+  Smoothing removes the small maxima of fronds; too much merges neighbouring palms.</dd><dt>Minimum
   tree height (m, default 3.5)</dt><dd>Lower maxima are no trees, and crowns stop at this height.</dd><dt>Maximum
   crown radius (m, default 7; 0 = automatic)</dt><dd>Longest ray; bounds a crown. 0: the crown spacing,
   at least 3 m.</dd><dt>Number of rays (default
@@ -413,7 +413,7 @@ palminventory: >-
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
   <i>GROUND_SOURCE</i> says where the ground came from (classes, csf or model); <i>TREE_COUNT</i>
-  is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (pixels).</p><h3>Accuracy</h3><p>On 240 generated plantations
+  is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (m).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
   the median scene and 0.92 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
@@ -439,13 +439,15 @@ pouringtrees: >-
   <i>Palm inventory (model)</i> does).</p><h3>Parameters</h3><dl><dt>Canopy
   height model</dt><dd>A raster of heights above ground in metres (for example from <i>Canopy height
   model</i>) in a projected CRS. Nodata cells are ignored.</dd><dt>Band (advanced, default 1)</dt><dd>The
-  band holding the heights.</dd><dt>Gaussian smoothing window (pixels, default 11; 0 = automatic)</dt><dd>The canopy
-  height model is smoothed with a Gaussian whose window of this many pixels spans ±3 sigma: <b>sigma
-  = window / 6</b> pixels (11 px = 0.46 m at 0.25 m). Smoothing removes the small maxima of branches
-  and fronds; too much merges neighbouring trees. 11 px at 0.25 m suits conifers and broadleaf trees
-  with crowns of 2-8 m. At another resolution scale it (11 px at 0.25 m = 5.5 px at 0.5 m). <b>0 =
-  automatic</b>: sigma = SMOOTHING_SCALE times the crown spacing estimated from the CHM; 1 = no smoothing.
-  The window used is reported (SMOOTHING_USED).</dd><dt>Minimum tree height (m,
+  band holding the heights.</dd><dt>Gaussian smoothing window (m, default 2.75; 0 = automatic)</dt><dd>The canopy
+  height model is smoothed with a Gaussian whose window of this many metres spans ±3 sigma: <b>sigma
+  = window / 6</b> (2.75 m: sigma 0.46 m, 11 px at 0.25 m), the same smoothing at every resolution.
+  Smoothing removes the small maxima of branches and fronds; too much merges neighbouring trees.
+  2.75 m suits conifers and broadleaf trees with crowns of 2-8 m, on CHMs of 0.25-1 m cells (on the
+  real plots at 1 m cells MA 0.25 / 0.67 on NEON / MixedConifer, where a window of 11 pixels, as
+  this parameter was until 0.1.0, gave 0.11 / 0.24). <b>0 = automatic</b>: sigma = SMOOTHING_SCALE
+  times the crown spacing estimated from the CHM; a window of one cell or less = no smoothing. The
+  window used is reported (SMOOTHING_USED, m).</dd><dt>Minimum tree height (m,
   default 3.5)</dt><dd>Lower maxima are no trees, and crowns stop at this height.</dd><dt>Maximum
   crown radius (m, default 7; 0 = automatic)</dt><dd>Longest ray; bounds a crown. 0: the crown spacing,
   at least 3 m.</dd><dt>Number of rays (default
@@ -501,7 +503,7 @@ pouringtrees: >-
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
   with the same tree_id) and the <b>crown segments</b> (raster of crown ids, the pouring segment within
   the corrected crown); the number of trees (TREE_COUNT) and the Gaussian smoothing window used
-  (SMOOTHING_USED, pixels; the automatic one when SMOOTHING_SIZE is 0). No top above the minimum height
+  (SMOOTHING_USED, m; the automatic one when SMOOTHING_SIZE is 0). No top above the minimum height
   gives empty outputs and a warning.</p><h3>Accuracy</h3><p>With the defaults, mapping accuracy
   (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.289,
   lidR's MixedConifer (205 trees) 0.675, UAS PNW clips (108 analyst tops) recall 0.796; the best
@@ -730,7 +732,7 @@ palminventorytiles: >-
   clouds (INPUT)</dt><dd>A folder of .las/.laz files or several files in one projected CRS; see grove:csfgroundtiles.
   Classify the ground of all files the same way (or of none): a tile uses the class-2 points when
   it has them and a cloth simulation otherwise.</dd><dt>Resolution (m, default 0.25), Gaussian smoothing
-  window (pixels, default 0 = automatic), Minimum tree height (m, default 3.5), Voxel size (m, default 0.1; 0
+  window (m, default 0 = automatic), Minimum tree height (m, default 3.5), Voxel size (m, default 0.1; 0
   = off)</dt><dd>As in grove:palminventory. With automatic values the crown scale (the crown spacing and
   how it grows with the palm height) is estimated once, on the tile with the most points, before the
   other tiles, and every tile uses it: the smoothing and the windows are then the same on both sides
@@ -753,7 +755,7 @@ palminventorytiles: >-
   need about 2 GiB of memory; a tile size whose estimate exceeds a worker's memory is refused before
   any work.</dd><dt>Buffer around each tile (BUFFER; m, default 30)</dt><dd>Points this far around a
   tile are read with it but not kept: the largest crown reaching out of the tile (twice the maximum
-  crown radius, 14 m), half the smoothing window (2.5 m at 20 px of 0.25 m) and the top window, and
+  crown radius, 14 m), half the smoothing window (2.5 m for a 5 m window) and the top window, and
   the cloth simulation's edge effects when the ground is not classified (20 m or more). A buffer below
   what the parameters need is warned about.</dd><dt>Workers (WORKERS, default 0 = one per core), Dask
   scheduler address (SCHEDULER, optional, default empty)</dt><dd>As in grove:csfgroundtiles.</dd></dl><h3>Outputs</h3><ul><li><b>Palms</b>

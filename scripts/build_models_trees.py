@@ -77,9 +77,9 @@ PARAM_HELP = {
         "point per voxel (Voxel-grid subsampling), for an even density and faster steps. It "
         "must be positive; the thinned cloud goes to a temporary file."),
     "SMOOTHING_SIZE": (
-        "Gaussian window in pixels (sigma = window / 6); 0 (default) = automatic, sigma = 0.12 "
+        "Gaussian window in metres (sigma = window / 6); 0 (default) = automatic, sigma = 0.12 "
         "times the crown spacing estimated from the canopy height model, as in 'Palm inventory "
-        "from a UAV point cloud'; 20 px was the paper's palm setting."),
+        "from a UAV point cloud'; 5 m (20 px at 0.25 m) was the paper's palm setting."),
     "MIN_HEIGHT": "Lowest tree top and crown cell (m).",
     "Detect trees by pouring:Palms": (
         "Palm tops (points) with tree_id, height (m), crown_area (m²), crown_diameter (m) and "
@@ -152,8 +152,8 @@ def _common_params(b, with_model):
     from grove.core.trees import PALM_PARAMS
 
     b.param(QgsProcessingParameterNumber(
-        "SMOOTHING_SIZE", "Gaussian smoothing window (pixels; 0 = automatic)", type=_compat.NUMBER_DOUBLE,
-        defaultValue=PALM_PARAMS.smoothing_size, minValue=0.0))
+        "SMOOTHING_SIZE", "Gaussian smoothing window (m; 0 = automatic)", type=_compat.NUMBER_DOUBLE,
+        defaultValue=PALM_PARAMS.smoothing_window, minValue=0.0))
     b.param(QgsProcessingParameterNumber(
         "MIN_HEIGHT", "Minimum tree height (m)", type=_compat.NUMBER_DOUBLE, defaultValue=3.5))
 

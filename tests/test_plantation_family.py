@@ -34,7 +34,7 @@ def test_family_member_accuracy(member, density):
     res, m = _inventory(member, density)
     print(f"\n{member} at {density}/m²: {m.n_reference} trees, MA {m.mapping_accuracy:.3f}, "
           f"position {m.mean_dpos:.2f} m, |dh| {m.mean_abs_dh:.2f} m, "
-          f"smoothing {res.trees.smoothing_used:.1f} px, spacing {res.trees.crown_scale.spacing:.2f} m")
+          f"smoothing {res.trees.smoothing_window_used:.2f} m, spacing {res.trees.crown_scale.spacing:.2f} m")
     assert m.n_reference > 50
     assert m.mapping_accuracy >= 0.95
     assert m.mean_dpos <= 0.35
@@ -47,5 +47,5 @@ def test_the_smoothing_follows_the_crowns():
     large, _ = _inventory("touching", 60)        # crowns 10-35 % wider than 6-8 m spacing
     for res in (small, large):
         s = res.trees.crown_scale.spacing
-        assert res.trees.smoothing_used == pytest.approx(6 * 0.12 * s / 0.25, rel=0.01)
+        assert res.trees.smoothing_window_used == pytest.approx(6 * 0.12 * s, rel=0.01)
     assert 4.0 < small.trees.crown_scale.spacing < 12.0

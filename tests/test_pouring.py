@@ -77,7 +77,7 @@ def test_known_crowns():
 def test_flat_top_and_plateau_are_one_tree():
     chm, g = crowns_chm([(25.0, 25.0, 12.0, 6.0)], shape=(200, 200))
     chm = np.minimum(chm, 9.0)  # a flat top 3.5 m across
-    det = core.detect_trees(chm, g, core.PouringParams(smoothing_size=0))
+    det = core.detect_trees(chm, g, core.PouringParams(smoothing_window=0))
     assert len(det) == 1
     assert det.x[0] - X0 == pytest.approx(25.0, abs=0.15)
     assert det.y[0] - Y0 == pytest.approx(25.0, abs=0.15)
@@ -94,8 +94,9 @@ def test_small_bumps_do_not_split_a_crown():
     dome = 12 * np.clip(1 - (d / 5.0) ** 4, 0, None)  # a broad, flat-topped crown
     chm = (dome + np.random.default_rng(0).normal(0, 0.04, dome.shape)).astype(np.float32)
     assert len(core.detect_trees(chm, g, core.PouringParams())) == 1
-    # without smoothing (1: none; 0 is automatic), window and prominence, noise makes many "tops"
-    raw = core.PouringParams(smoothing_size=1, top_window=0, top_radius=0, min_prominence=0)
+    # without smoothing (a window under one cell: none; 0 is automatic), window and prominence,
+    # noise makes many "tops"
+    raw = core.PouringParams(smoothing_window=0.01, top_window=0, top_radius=0, min_prominence=0)
     assert len(core.detect_trees(chm, g, raw)) > 5
 
 
@@ -229,7 +230,7 @@ def test_algorithm_outputs(tmp_path, run_alg):
         "INPUT": src, "OUTPUT_TREES": str(tmp_path / "trees.gpkg"),
         "OUTPUT_CROWNS": str(tmp_path / "crowns.gpkg"), "OUTPUT_SEGMENTS": str(tmp_path / "seg.tif")})
     assert res["TREE_COUNT"] == 4
-    assert res["SMOOTHING_USED"] == 11.0        # the fixed generic default
+    assert res["SMOOTHING_USED"] == 2.75        # the fixed generic default (m)
     layer, trees = _features(res["OUTPUT_TREES"])
     assert [f.name() for f in layer.fields()][1:] == ["tree_id", "height", "crown_area",
                                                       "crown_diameter", "rays_corrected"]
@@ -285,7 +286,7 @@ def test_palm_params_find_pitted_touching_crowns():
     m = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0)
     assert m.mapping_accuracy == 1.0 and m.mean_dpos < 0.3
     assert det.n_markers == len(ref)
-    assert det.smoothing_used == pytest.approx(6 * 0.12 * det.crown_scale.spacing / CELL)
+    assert det.smoothing_window_used == pytest.approx(6 * 0.12 * det.crown_scale.spacing)
 
 
 def test_pouring_parameter_table_matches_the_defaults():
@@ -306,6 +307,29 @@ def test_pouring_parameter_table_matches_the_defaults():
     assert differ <= exposed, differ - exposed
 
 
+def test_a_window_of_old_pixels_is_warned_about(tmp_path, run_alg):
+    """SMOOTHING_SIZE = 11 (11 px until 0.1.0) is 11 m now: it runs, and the log says why the
+    trees merged and what the old value is in metres."""
+    from qgis.core import QgsProcessingFeedback
+
+    messages = []
+
+    class FB(QgsProcessingFeedback):
+        def pushWarning(self, msg):  # noqa: N802
+            messages.append(msg)
+
+    chm, g = crowns_chm(TREES)
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    res = run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 11,
+                                         "OUTPUT_TREES": str(tmp_path / "t.gpkg")}, feedback=FB())
+    assert res["SMOOTHING_USED"] == 11.0
+    assert any("SMOOTHING_SIZE is 11 m" in m and "2.75 m" in m for m in messages), messages
+    messages.clear()
+    run_alg("grove:pouringtrees", {"INPUT": src, "OUTPUT_TREES": str(tmp_path / "t2.gpkg")},
+            feedback=FB())
+    assert not any("SMOOTHING_SIZE" in m for m in messages)
+
+
 def test_algorithm_automatic_smoothing(tmp_path, run_alg):
     chm, g, ref = _palm_grid()
     src = write_chm(tmp_path / "palms.tif", chm, g)
@@ -313,9 +337,9 @@ def test_algorithm_automatic_smoothing(tmp_path, run_alg):
                                          "TOP_WINDOW": 0.25, "SHAPE_MERGE": 1.4, "MARKER_SCALE": 0.28,
                                          "MIN_PROMINENCE": 0.03, "OUTPUT_TREES": str(tmp_path / "t.gpkg")})
     det = core.detect_trees(chm, g, core.PouringParams(
-        smoothing_size=0, smoothing_scale=0.12, top_window=0.25, shape_merge=1.4, marker_scale=0.28,
+        smoothing_window=0, smoothing_scale=0.12, top_window=0.25, shape_merge=1.4, marker_scale=0.28,
         min_prominence=0.03))
-    assert res["SMOOTHING_USED"] == pytest.approx(det.smoothing_used) and det.smoothing_used > 11
+    assert res["SMOOTHING_USED"] == pytest.approx(det.smoothing_window_used) and det.smoothing_window_used > 2.75
     assert res["TREE_COUNT"] == len(det) == len(ref)
 
 
@@ -386,10 +410,21 @@ def test_mixed_conifer_at_least_as_good_as_lmf(shared_data):
     p = core.PouringParams()
     det = core.detect_trees(m.chm, m.grid, p)
     grove_ma = core.match_trees(tops[:, :2], np.column_stack([det.x, det.y]), 2.0).mapping_accuracy
-    base = lmf_baseline(m.chm, m.grid, core.trees.smoothing_sigma(p.smoothing_size))
+    base = lmf_baseline(m.chm, m.grid, core.trees.smoothing_sigma(p.smoothing_window / m.grid.cell))
     base_ma = core.match_trees(tops[:, :2], base, 2.0).mapping_accuracy
     assert grove_ma >= base_ma
     assert grove_ma > 0.65
+    # the same CHM at 0.5 m cells (cell maxima): the smoothing is in metres, so the defaults hold
+    # (measured 0.732; lidR's lmf(ws = 3) on the raw CHM 0.663; the window of 11 pixels that the
+    # default was until 0.1.0, 5.5 m at 0.5 m, gave 0.536)
+    h, w = (s // 2 * 2 for s in m.chm.shape)
+    c = np.where(np.isfinite(m.chm), m.chm, -np.inf)[:h, :w].reshape(h // 2, 2, w // 2, 2).max(axis=(1, 3))
+    c = np.where(np.isfinite(c), c, np.nan).astype(np.float32)
+    g2 = core.GridSpec(m.grid.xmin, m.grid.ymax, 2 * m.grid.cell, w // 2, h // 2)
+    det2 = core.detect_trees(c, g2, p)
+    coarse_ma = core.match_trees(tops[:, :2], np.column_stack([det2.x, det2.y]), 2.0).mapping_accuracy
+    raw_ma = core.match_trees(tops[:, :2], lmf_baseline(c, g2, 0.0), 2.0).mapping_accuracy
+    assert coarse_ma >= raw_ma + 0.05 and coarse_ma > 0.7
 
 
 def test_styles_load(tmp_path, grove_processing):
@@ -443,3 +478,47 @@ def test_position_comes_from_the_top_region_around_the_highest_cell():
     s2[10, 11:14] = 10.0                                      # a ridge east of the top
     rc2 = _top_centroids(seg, s2, top, np.array([10.0]), 0.75)
     assert rc2[0, 0] == pytest.approx(10.5) and rc2[0, 1] > 10.5
+
+
+def _forest(seed, n=8, spacing=5.0):
+    """Crowns 4.4-5.6 m across on a jittered 5 m grid, each with four branch bumps (0.25 m CHM)."""
+    rng = np.random.default_rng(seed)
+    g = grid_of(int(n * spacing / CELL), int(n * spacing / CELL))
+    xs, ys = g.centres()
+    xx, yy = np.meshgrid(xs - X0, ys - Y0)
+    chm = np.zeros(g.shape, np.float32)
+    ref = []
+    for i in range(n):
+        for j in range(n):
+            x, y = (i + 0.5) * spacing + rng.normal(0, 0.4), (j + 0.5) * spacing + rng.normal(0, 0.4)
+            top, r = rng.uniform(10, 20), rng.uniform(2.2, 2.8)
+            d = np.hypot(xx - x, yy - y)
+            crown = top * np.clip(1 - (d / r) ** 2, 0, None)
+            for _ in range(4):
+                a, rr = rng.uniform(0, 2 * np.pi), rng.uniform(0.8, 1.6)
+                bump = np.exp(-((xx - x - rr * np.cos(a)) ** 2 + (yy - y - rr * np.sin(a)) ** 2) / 0.18)
+                crown = crown + 0.6 * bump * (d < r)
+            chm = np.maximum(chm, crown.astype(np.float32))
+            ref.append((X0 + x, Y0 + y))
+    return chm, g, np.array(ref)
+
+
+@pytest.mark.parametrize("factor", [1, 2, 4])
+def test_the_default_smoothing_is_in_metres_so_it_holds_at_every_cell_size(factor):
+    """The same forest as a CHM of 0.25, 0.5 and 1 m cells (cell maxima): the same trees.
+
+    Measured: MA 0.98-1.0 at every cell size. The window in pixels it replaced (11 px,
+    2.75 m at 0.25 m but 11 m at 1 m) gave 0.97 at 0.5 m and 0.24-0.27 at 1 m.
+    """
+    for seed in (0, 1):
+        chm, g, ref = _forest(seed)
+        h, w = chm.shape
+        c = chm.reshape(h // factor, factor, w // factor, factor).max(axis=(1, 3))
+        g2 = core.GridSpec(g.xmin, g.ymax, g.cell * factor, w // factor, h // factor)
+        det = core.detect_trees(c, g2, core.PouringParams())
+        assert det.smoothing_window_used == 2.75
+        m = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0)
+        assert m.mapping_accuracy >= 0.98, (seed, factor, m.mapping_accuracy)
+        if factor == 4:
+            old = core.detect_trees(c, g2, core.PouringParams(smoothing_window=11 * g2.cell))
+            assert core.match_trees(ref, np.column_stack([old.x, old.y]), 2.0).mapping_accuracy < 0.3

@@ -120,7 +120,7 @@ def minimum_buffer(kind: str, params) -> float:
     if kind == "orchard":
         return max(20.0, 10 * params.coarse_resolution)
     p = params.pouring
-    crown = 2 * p.max_crown_radius + 0.5 * p.smoothing_size * params.resolution + p.top_radius
+    crown = 2 * p.max_crown_radius + 0.5 * p.smoothing_window + p.top_radius
     return max(20.0, crown)
 
 

@@ -16,10 +16,11 @@ Heyder & Weinacker 2006) as used for oil palms by Kattenborn et al. (2014):
    crown sizes (square root of the segment areas) of the maxima in five
    height classes.
 1. **Smoothing.**  The canopy height model (CHM) is smoothed with a
-   Gaussian whose window of ``smoothing_size`` pixels spans ±3 σ, i.e.
-   ``sigma = smoothing_size / 6`` pixels; ``smoothing_size = 0`` (the
-   palm default) means automatic: ``sigma = smoothing_scale * s``.  The
-   value used is reported (``TreeDetection.smoothing_used``).  Nodata cells do
+   Gaussian whose window of ``smoothing_window`` metres spans ±3 σ, i.e.
+   ``sigma = smoothing_window / 6``, whatever the CHM's cell size;
+   ``smoothing_window = 0`` (the palm default) means automatic:
+   ``sigma = smoothing_scale * s``.  The value used is reported
+   (``TreeDetection.smoothing_window_used``).  Nodata cells do
    not pull the smoothed surface down (normalised convolution).
 2. **Sources.**  Every local maximum at or above ``min_height`` of the
    smoothed CHM is a tree top.  A plateau (connected cells of equal height
@@ -141,12 +142,17 @@ class PouringParams:
 
     Attributes
     ----------
-    smoothing_size : float
-        Gaussian window in pixels; it spans ±3 σ, so ``sigma = smoothing_size / 6``
-        pixels.  0: automatic, ``sigma = smoothing_scale * s`` with ``s`` the
-        crown spacing (the palm default).  1: no smoothing.  Default 11 px
-        (σ = 0.46 m at 0.25 m): on the conifer plots the automatic smoothing
-        was no better (see the module notes).
+    smoothing_window : float
+        Gaussian window in metres; it spans ±3 σ, so ``sigma = smoothing_window / 6``
+        (m), the same smoothing at every cell size.  0: automatic, ``sigma =
+        smoothing_scale * s`` with ``s`` the crown spacing (the palm default).
+        A window of one cell or less: no smoothing.  Default 2.75 m (σ =
+        0.46 m, 11 px at 0.25 m): on the conifer plots the automatic smoothing
+        was no better (see the module notes).  (Up to Grove 0.1.0's
+        development this was ``smoothing_size`` in pixels, which smoothed a
+        0.5 m CHM twice and a 1 m CHM four times as much: mapping accuracy
+        on the real plots fell from 0.28 / 0.68 / 0.80 (NEON / MixedConifer /
+        UAS recall) at 0.25 m to 0.11 / 0.24 / 0.29 at 1 m.)
     smoothing_scale : float
         Automatic smoothing sigma as a fraction of the crown spacing
         (default 0.08; palms 0.12).
@@ -220,7 +226,7 @@ class PouringParams:
         smoothing and the windows agree on both sides of every seam.
     """
 
-    smoothing_size: float = 11.0
+    smoothing_window: float = 2.75
     smoothing_scale: float = 0.08
     scale_kappa: float = 0.18
     default_spacing: float = 6.0
@@ -248,8 +254,8 @@ class PouringParams:
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
         checks = [
-            (self.smoothing_size >= 0 and math.isfinite(self.smoothing_size),
-             "SMOOTHING_SIZE must be 0 (automatic), 1 (none) or a number of pixels, e.g. 10"),
+            (self.smoothing_window >= 0 and math.isfinite(self.smoothing_window),
+             "SMOOTHING_SIZE must be 0 (automatic) or a window in metres, e.g. 2.75"),
             (0 < self.smoothing_scale <= 1,
              "SMOOTHING_SCALE must be a fraction of the crown spacing in (0, 1], e.g. 0.08"),
             (0.05 <= self.scale_kappa <= 0.5,
@@ -291,7 +297,7 @@ class PouringParams:
     @property
     def automatic(self) -> bool:
         """Whether the detection needs the crown scale of the scene."""
-        return (self.smoothing_size == 0 or self.top_window > 0 or self.shape_merge > 0
+        return (self.smoothing_window == 0 or self.top_window > 0 or self.shape_merge > 0
                 or self.max_crown_radius == 0 or self.fragment_area > 0 or self.marker_scale > 0)
 
 
@@ -306,18 +312,18 @@ class PouringParams:
 #: added blob markers at 0.28 s: window and shape merges between two marked
 #: crowns are refused (worst case over the tuning scenes 0.57 -> 0.75, where
 #: interlocking crowns made the crown spacing 20 % too large).
-PALM_PARAMS = PouringParams(smoothing_size=0.0, smoothing_scale=0.12, default_spacing=9.0,
+PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
                             fragment_distance=0.6, marker_scale=0.28, top_depth=0.75)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
-AUTO_PARAMS = PouringParams(smoothing_size=0.0, smoothing_scale=0.08, top_window=0.25,
+AUTO_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.08, top_window=0.25,
                             min_prominence=0.5)
 #: The defaults before the crown scale (fixed smoothing and windows), for comparison.
-FIXED_PARAMS = PouringParams(smoothing_size=11.0, top_window=0.0, top_radius=1.75)
-FIXED_PALM_PARAMS = PouringParams(smoothing_size=20.0, top_window=0.0, top_radius=1.5,
+FIXED_PARAMS = PouringParams(smoothing_window=2.75, top_window=0.0, top_radius=1.75)
+FIXED_PALM_PARAMS = PouringParams(smoothing_window=5.0, top_window=0.0, top_radius=1.5,
                                   min_prominence=0.1, merge_distance=4.0, merge_prominence=2.0,
                                   top_depth=0.5)
 
@@ -404,9 +410,9 @@ class TreeDetection:
         Maxima merged into a higher neighbour (prominence).
     n_markers : int
         Blob markers found (0 when ``marker_scale`` is off).
-    smoothing_used : float
-        The Gaussian window (pixels, ``sigma = smoothing_used / 6``) that was
-        used: ``SMOOTHING_USED`` of the algorithms.
+    smoothing_window_used : float
+        The Gaussian window (m, ``sigma = smoothing_window_used / 6``) that
+        was used: ``SMOOTHING_USED`` of the algorithms.
     crown_scale : CrownScale or None
         The crown scale estimated from the CHM (None when nothing was
         automatic).
@@ -427,7 +433,7 @@ class TreeDetection:
     grid: GridSpec
     n_merged: int = 0
     n_markers: int = 0
-    smoothing_used: float = 0.0
+    smoothing_window_used: float = 0.0
     crown_scale: Optional[CrownScale] = None
 
     def __len__(self) -> int:
@@ -1485,18 +1491,19 @@ def _fallback_scale(params: PouringParams, scale: Optional[CrownScale]) -> Optio
 def resolve_params(params: PouringParams, scale: Optional[CrownScale], cell: float):
     """The concrete values for a scene: smoothing (px), top window, max crown radius (m).
 
-    Returns ``(smoothing_size, top_radius, max_crown_radius)``; ``top_radius`` is
-    a function of the smoothed top height (pixels) for a height-dependent
-    window, else a number of pixels.  Without a crown scale (None), the
-    automatic values fall back to the fixed ones (11 px, ``top_radius``, 7 m).
+    Returns ``(smoothing_px, top_radius, max_crown_radius)``: the Gaussian
+    window in pixels of ``cell`` metres; ``top_radius`` is a function of the
+    smoothed top height (pixels) for a height-dependent window, else a
+    number of pixels.  Without a crown scale (None), the automatic values
+    fall back to the fixed ones (2.75 m, ``top_radius``, 7 m).
     """
     ok = scale is not None and scale.valid
-    if params.smoothing_size > 0:
-        size = float(params.smoothing_size)
+    if params.smoothing_window > 0:
+        size = float(params.smoothing_window) / cell
     elif ok:
         size = max(1.0, 6.0 * params.smoothing_scale * scale.spacing / cell)
     else:
-        size = 11.0
+        size = FIXED_PARAMS.smoothing_window / cell
     if params.top_window > 0 and ok:
         w = float(params.top_window)
 
@@ -1594,7 +1601,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             crown_area=empty, crown_diameter=empty, crowns=np.zeros((0, R, 2)),
             radii=np.zeros((0, R)), corrected=np.zeros((0, R), bool),
             segments=np.zeros(grid.shape, np.int32), smoothed=smoothed, grid=grid, n_merged=0,
-            n_markers=n_markers, smoothing_used=size, crown_scale=scale)
+            n_markers=n_markers, smoothing_window_used=size * cell, crown_scale=scale)
 
     # order: north to south, then west to east
     order = np.lexsort((top_rc[:, 1], top_rc[:, 0]))
@@ -1644,7 +1651,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         tree_id=ids, x=x, y=y, height=heights, top_smoothed=top_value,
         crown_area=area, crown_diameter=2 * np.sqrt(area / np.pi), crowns=crowns,
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
-        n_merged=int(n_merged), n_markers=int(n_markers), smoothing_used=float(size),
+        n_merged=int(n_merged), n_markers=int(n_markers), smoothing_window_used=float(size * cell),
         crown_scale=scale)
 
 
