@@ -86,11 +86,14 @@ class Monitor:
 def run_polled(func, mon: Monitor, poll: float = 0.05):
     """``func()`` on a worker thread, with ``mon`` checked every ``poll`` seconds.
 
-    For one long call into C code that releases the GIL and has no check
-    points of its own (a Delaunay triangulation): a cancel raises
-    :class:`~grove.core.CancelledError` within ``poll`` seconds, and the
-    worker finishes in the background with its result dropped.  An
-    exception of ``func`` is raised again here.
+    For one long call into C code that releases the GIL for most of its
+    work and has no check points of its own (a Delaunay triangulation): a
+    cancel raises :class:`~grove.core.CancelledError` within ``poll``
+    seconds of the moment the call lets other threads run (qhull keeps the
+    GIL while it hands its result back to Python, about 2 s for 2 million
+    points), and the worker finishes in the background, using its core and
+    memory until then, with its result dropped.  An exception of ``func``
+    is raised again here.
     """
     import threading
 

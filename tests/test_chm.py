@@ -302,7 +302,7 @@ def _scipy_tin(gx, gy, gz, qx, qy):
     return LinearNDInterpolator(Delaunay(np.column_stack([gx, gy])), gz, fill_value=np.nan)(qx, qy)
 
 
-@pytest.mark.parametrize("case", ["scattered", "lattice", "sparse"])
+@pytest.mark.parametrize("case", ["scattered", "lattice", "sparse", "far_apart"])
 def test_tin_matches_scipy_linear_interpolation(case, monkeypatch):
     from grove.core.trees import chm
 
@@ -315,7 +315,13 @@ def test_tin_matches_scipy_linear_interpolation(case, monkeypatch):
         gx, gy, gz = gx.ravel(), gy.ravel(), rng.normal(0, 1, 225)
         qy, qx = np.mgrid[0:29, 0:29] * 0.5
         qx, qy = qx.ravel(), qy.ravel()
-    else:                         # five points, huge triangles walked in bands of rows
+    elif case == "far_apart":     # two plots 3 km apart: long triangles between them, no query there
+        gx = np.r_[rng.uniform(0, 50, 400), rng.uniform(3000, 3050, 400)]
+        gy = np.r_[rng.uniform(0, 50, 400), rng.uniform(3000, 3050, 400)]
+        gz = rng.normal(0, 1, 800)
+        qy, qx = (np.mgrid[0:100, 0:100] + 0.5) * 0.5
+        qx, qy = np.r_[qx.ravel(), qx.ravel() + 3000], np.r_[qy.ravel(), qy.ravel() + 3000]
+    else:                         # five points, huge triangles, queries in steps
         monkeypatch.setattr(chm, "_TIN_CHUNK", 5000)
         gx, gy = np.array([0.0, 100, 0, 100, 37]), np.array([0.0, 0, 100, 100, 61])
         gz = np.array([0.0, 1, 2, 3, 9])
@@ -325,12 +331,26 @@ def test_tin_matches_scipy_linear_interpolation(case, monkeypatch):
     pts = np.column_stack([gx, gy])
     from scipy.spatial import Delaunay
 
-    chm._tin_values(pts, gz, Delaunay(pts).simplices, qx, qy, got, Monitor())
+    chm._tin_values(Delaunay(pts), gz, qx, qy, got, Monitor())
     want = _scipy_tin(gx, gy, gz, qx, qy)
     np.testing.assert_array_equal(np.isnan(got), np.isnan(want))
     inside = np.isfinite(want)
     assert inside.sum() > 0.5 * len(qx)
     np.testing.assert_allclose(got[inside], want[inside], rtol=0, atol=1e-12)
+
+
+def test_barycentric_transforms_are_scipys():
+    from grove.core.trees import chm
+    from scipy.spatial import Delaunay
+
+    rng = np.random.default_rng(5)
+    pts = np.r_[rng.uniform(0, 10, (500, 2)), [[0, 0], [1, 1], [2, 2]]] + [500000.0, 5400000.0]
+    tri = Delaunay(pts)
+    mine = chm.barycentric_transforms(tri.points, tri.simplices)
+    np.testing.assert_allclose(mine, tri.transform, rtol=0, atol=1e-9)
+    # a degenerate triangle (three points on a line) has no transform, as in scipy
+    flat = chm.barycentric_transforms(np.array([[0.0, 0], [1, 1], [2, 2]]), np.array([[0, 1, 2]]))
+    assert np.isnan(flat[0, :2]).all()
 
 
 def test_tin_outside_the_hull_is_idw_and_values_stay_in_range():

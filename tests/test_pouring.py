@@ -478,6 +478,13 @@ def test_position_comes_from_the_top_region_around_the_highest_cell():
     s2[10, 11:14] = 10.0                                      # a ridge east of the top
     rc2 = _top_centroids(seg, s2, top, np.array([10.0]), 0.75)
     assert rc2[0, 0] == pytest.approx(10.5) and rc2[0, 1] > 10.5
+    # the two lobes of one segment stay apart even where another segment's top region joins them
+    seg3 = np.ones((1, 8), np.int32)
+    seg3[0, 2:6] = 2
+    s3 = np.array([[10, 10, 9.9, 9.9, 9.9, 9.9, 9.8, 9.8]], np.float32)
+    seg3[0, 6:] = 1
+    rc3 = _top_centroids(seg3, s3, np.array([[0.0, 0.0], [0.0, 2.0]]), np.array([10.0, 9.9]), 0.5)
+    assert rc3[0] == pytest.approx([0.5, 1.0])      # lobe of cells 0-1, not all of 0-1 and 6-7
 
 
 def _forest(seed, n=8, spacing=5.0):

@@ -250,7 +250,9 @@ def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, ch
         summaries = {t.name: summaries[t.name] for t in tiles if t.name in summaries}
         result = TilesResult(folder=folder, tiles=[t.name for t in tiles], tile_size=tiling.tile_size,
                              buffer=tiling.buffer, summaries=summaries, skipped=run.skipped,
-                             seconds=run.seconds, crs=crs)
+                             seconds=run.seconds + sum(float(v.get("seconds", 0.0))
+                                                       for v in (first or {}).values()),
+                             crs=crs)
         result.points = result.total("points")
         if run.failed:
             raise TilesFailed(run.failed, result)
@@ -493,7 +495,8 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
     scale = None
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
     first = {}
-    if params.pouring.automatic and params.pouring.crown_scale is None and tiles:
+    estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
+    if estimated:
         # one crown scale for the estate, so that the smoothing and the windows agree on both
         # sides of every seam: the fullest tile runs first, on its own estimate (its canopy
         # height model, buffer included), and hands that estimate to every other tile; it is
@@ -517,13 +520,20 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                     future.cancel()
                     mon.check()
                 time.sleep(0.1)
-            summary = future.result()
-            if not summary.get("skipped"):        # run now, not kept from an interrupted run
-                first[fullest.name] = summary
-            scale = _crown_scale_from(summary.get("crown_scale"))
-            write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
-            if log is not None:
-                log(f"Tile {fullest.name} done first: it sets the estate's crown scale.")
+            try:
+                summary = future.result()
+            except Exception as exc:  # noqa: BLE001 (the tile runs again below, with retries and its report)
+                summary = None
+                if log is not None:
+                    log(f"Tile {fullest.name} failed before the others ({type(exc).__name__}: {exc}); "
+                        "every tile estimates its own crown scale.")
+            if summary is not None:
+                if not summary.get("skipped"):        # run now, not kept from an interrupted run
+                    first[fullest.name] = summary
+                scale = _crown_scale_from(summary.get("crown_scale"))
+                write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
+                if log is not None:
+                    log(f"Tile {fullest.name} done first: it sets the estate's crown scale.")
         mon.report(0.1)
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))
@@ -544,7 +554,7 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                                                   for n in result.tiles], HEIGHT_NODATA, sub)
 
     result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
-                  mon.sub(0.1 if scale is not None else 0.02, 1.0), log, paths, after if chm else None,
+                  mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
                   catalog.crs, first=first)
     result.extra["trees"] = result.total("trees")
     result.extra["crown_scale"] = params.pouring.crown_scale

@@ -397,144 +397,114 @@ def interpolate_ground(gx: np.ndarray, gy: np.ndarray, gz: np.ndarray,
         return out
     pts = np.column_stack([gx, gy])
     tree = cKDTree(pts)
-    if method == "tin" and len(gz) >= 3:
+    tin = method == "tin" and len(gz) >= 3
+    if tin:
         from scipy.spatial import Delaunay
 
         try:
-            # qhull releases the GIL and has no check points: polled on a worker thread
-            simplices = run_polled(lambda: Delaunay(pts).simplices, mon)
+            # qhull releases the GIL while it triangulates (no check points of its own):
+            # polled on a worker thread
+            tri = run_polled(lambda: Delaunay(pts), mon)
         except CancelledError:
             raise
         except Exception:  # collinear or degenerate ground: IDW instead
-            simplices = None
+            tri = None
         mon.step(0.3)
-        if simplices is not None:
-            _tin_values(pts, np.asarray(gz, dtype=np.float64), simplices, qx, qy, out,
-                        mon.sub(0.3, 0.9))
+        if tri is not None:
+            _tin_values(tri, np.asarray(gz, dtype=np.float64), qx, qy, out, mon.sub(0.3, 0.9))
+    idw = mon.sub(0.9, 1.0) if tin else mon
     miss = np.flatnonzero(~np.isfinite(out))
     chunk = 50_000               # a cancel check every few hundredths of a second
     for s in range(0, len(miss), chunk):
         part = miss[s:s + chunk]
         out[part] = _idw(tree, gz, qx[part], qy[part], neighbours, power)
-        mon.step(0.9 + 0.1 * min(s + chunk, len(miss)) / len(miss))
+        idw.step(min(s + chunk, len(miss)) / len(miss))
     mon.report(1.0)
     return out
 
 
-#: candidate (triangle, query) pairs examined per step of :func:`_tin_values`
-_TIN_CHUNK = 1_000_000
+#: triangles per step of the barycentric transforms, query points per step of the point location
+_TIN_CHUNK = 200_000
 
 
-def _tin_values(pts, z, simplices, qx, qy, out, mon):
-    """Linear interpolation of ``z`` on the triangles at the query points, into ``out``.
+def barycentric_transforms(points: np.ndarray, simplices: np.ndarray, mon=None) -> np.ndarray:
+    """The barycentric transforms of 2-D triangles, as ``scipy.spatial.Delaunay.transform``.
 
     Parameters
     ----------
-    pts : ndarray of shape ``(G, 2)``
-        Triangle vertices.
-    z : ndarray of shape ``(G,)``
+    points : ndarray of shape ``(G, 2)``
     simplices : ndarray of shape ``(T, 3)``
-        Vertex indices of the triangles (a Delaunay triangulation).
+        Vertex indices.
+    mon : Monitor, optional
+        Checked between steps of :data:`_TIN_CHUNK` triangles.
+
+    Returns
+    -------
+    ndarray of shape ``(T, 3, 2)``: ``T[i, :2]`` is the inverse of the
+    matrix whose columns are ``v0 - v2`` and ``v1 - v2``, ``T[i, 2]`` is
+    ``v2``; NaN for a degenerate triangle.  scipy computes the same with one
+    LAPACK call per triangle (seconds for a large cloud, and much longer
+    when BLAS threads share busy cores); this is closed-form numpy.
+    """
+    out = np.empty((len(simplices), 3, 2), dtype=np.float64)
+    for s in range(0, len(simplices), _TIN_CHUNK):
+        if mon is not None:
+            mon.check()
+        sim = simplices[s:s + _TIN_CHUNK]
+        v0, v1, v2 = points[sim[:, 0]], points[sim[:, 1]], points[sim[:, 2]]
+        a, c = v0[:, 0] - v2[:, 0], v0[:, 1] - v2[:, 1]          # [[a, b], [c, d]]
+        b, d = v1[:, 0] - v2[:, 0], v1[:, 1] - v2[:, 1]
+        det = a * d - b * c
+        scale = np.maximum(np.abs(a) + np.abs(c), np.abs(b) + np.abs(d))
+        bad = ~(np.abs(det) > 1e-12 * scale * scale)
+        det = np.where(bad, np.nan, det)
+        o = out[s:s + len(sim)]
+        o[:, 0, 0], o[:, 0, 1] = d / det, -b / det
+        o[:, 1, 0], o[:, 1, 1] = -c / det, a / det
+        o[:, 2] = v2
+    return out
+
+
+def _tin_values(tri, z, qx, qy, out, mon):
+    """Linear interpolation of ``z`` on the Delaunay triangulation ``tri`` at the queries, into ``out``.
+
+    Parameters
+    ----------
+    tri : scipy.spatial.Delaunay
+        Of the ground points (2-D).
+    z : ndarray of shape ``(G,)``
     qx, qy : ndarray of shape ``(Q,)``
     out : ndarray of shape ``(Q,)``, float64
-        Set where a query lies in a triangle (its boundary included); left
-        alone elsewhere (outside the convex hull).
+        Set where a query lies in a triangle (its boundary included, within
+        scipy's tolerance); left alone outside the convex hull.
     mon : Monitor
 
-    The queries are hashed into square bins of about one query each; every
-    triangle tests the queries of the bins its bounding box touches, in
-    steps of at most :data:`_TIN_CHUNK` candidates with a cancel check
-    between them.  The same values as ``scipy.interpolate.
-    LinearNDInterpolator`` to rounding, without its barycentric transforms
-    (one LAPACK call per triangle, seconds for a large cloud, and much
-    longer when BLAS threads share busy cores).
+    The same values as ``scipy.interpolate.LinearNDInterpolator`` to
+    rounding.  The barycentric transforms come from
+    :func:`barycentric_transforms` and are handed to ``tri`` before its
+    point location (``find_simplex``) runs in steps of :data:`_TIN_CHUNK`
+    queries with a cancel check between them; should a scipy version not
+    take them, it computes its own (slower, the same result).
     """
-    q = len(qx)
-    x0, y0 = float(qx.min()), float(qy.min())
-    span = max(float(qx.max()) - x0, float(qy.max()) - y0, 1e-9)
-    area = max((float(qx.max()) - x0) * (float(qy.max()) - y0), span * span / q)
-    h = max(math.sqrt(area / q), span * 1e-7)          # bin side: about one query per bin
-    qcol = np.floor((qx - x0) / h).astype(np.int64)
-    qbin = np.floor((qy - y0) / h).astype(np.int64)
-    nbx, nby = int(qcol.max()) + 1, int(qbin.max()) + 1
-    qbin *= nbx
-    qbin += qcol
-    del qcol
-    order = np.argsort(qbin, kind="stable")
-    sbin = qbin[order]
-    del qbin
-
-    nb = nbx * nby
-    first = np.zeros(nb + 1, dtype=np.int64)          # queries of bin i: order[first[i]:first[i + 1]]
-    np.cumsum(np.bincount(sbin, minlength=nb), out=first[1:])
-    del sbin
-
-    a, b, c = simplices[:, 0], simplices[:, 1], simplices[:, 2]
-    xa, ya, xb, yb, xc, yc = pts[a, 0], pts[a, 1], pts[b, 0], pts[b, 1], pts[c, 0], pts[c, 1]
-    denom = (yb - yc) * (xa - xc) + (xc - xb) * (ya - yc)
-    scale = np.maximum(np.abs(xa - xc) + np.abs(ya - yc), np.abs(xb - xc) + np.abs(yb - yc))
-    good = np.abs(denom) > 1e-12 * scale * scale
-    denom[~good] = 1.0
-    # barycentric coordinates of (px, py) relative to vertex c: l1 = u1·dx + v1·dy, l2 = u2·dx + v2·dy
-    u1, v1 = (yb - yc) / denom, (xc - xb) / denom
-    u2, v2 = (yc - ya) / denom, (xa - xc) / denom
-    za, zb, zc = z[a], z[b], z[c]
-    c0 = np.clip(np.floor((np.minimum(np.minimum(xa, xb), xc) - x0) / h), 0, nbx - 1).astype(np.int64)
-    c1 = np.clip(np.floor((np.maximum(np.maximum(xa, xb), xc) - x0) / h), -1, nbx - 1).astype(np.int64)
-    r0 = np.clip(np.floor((np.minimum(np.minimum(ya, yb), yc) - y0) / h), 0, nby - 1).astype(np.int64)
-    r1 = np.clip(np.floor((np.maximum(np.maximum(ya, yb), yc) - y0) / h), -1, nby - 1).astype(np.int64)
-    del xa, ya, xb, yb, a, b, c, scale
-    bw = np.maximum(c1 - c0 + 1, 0)
-    nbins = np.where(good, bw * np.maximum(r1 - r0 + 1, 0), 0)
-    eps = 100 * np.finfo(np.float64).eps               # LinearNDInterpolator's tolerance
-    tri_ids = np.flatnonzero(nbins)
-    ends = np.cumsum(nbins[tri_ids])
-    total = int(ends[-1]) if len(ends) else 0
-    start = 0
-    while start < len(tri_ids):
-        done_before = int(ends[start - 1]) if start else 0
-        stop = int(np.searchsorted(ends, done_before + _TIN_CHUNK, side="right"))
-        stop = max(stop, start + 1)
-        t = tri_ids[start:stop]
-        # (triangle, bin) pairs; a huge triangle alone is walked a band of rows at a time
-        for t_part, row_lo, row_hi in _bands(t, nbins, bw, r0, r1):
-            n = bw[t_part] * (row_hi - row_lo + 1)
-            k = np.repeat(np.arange(len(t_part)), n)
-            off = np.arange(len(k)) - np.repeat(np.cumsum(n) - n, n)
-            w = bw[t_part][k]
-            bins = (row_lo[k] + off // w) * nbx + c0[t_part][k] + off % w
-            lo = first[bins]
-            cnt = first[bins + 1] - lo
-            has = cnt > 0
-            tk, lo, cnt = t_part[k[has]], lo[has], cnt[has]
-            if cnt.max(initial=0) == 1:
-                qi, tq = order[lo], tk
-            else:
-                k2 = np.repeat(np.arange(len(tk)), cnt)
-                qi = order[lo[k2] + np.arange(len(k2)) - np.repeat(np.cumsum(cnt) - cnt, cnt)]
-                tq = tk[k2]
-            dx, dy = qx[qi] - xc[tq], qy[qi] - yc[tq]
-            l1 = u1[tq] * dx + v1[tq] * dy
-            l2 = u2[tq] * dx + v2[tq] * dy
-            l3 = 1.0 - l1 - l2
-            inside = (l1 >= -eps) & (l2 >= -eps) & (l3 >= -eps)
-            tq = tq[inside]
-            out[qi[inside]] = l1[inside] * za[tq] + l2[inside] * zb[tq] + l3[inside] * zc[tq]
-            mon.check()
-        start = stop
-        mon.step(int(ends[stop - 1]) / max(total, 1))
-
-
-def _bands(t, nbins, bw, r0, r1):
-    """Split triangles ``t`` into (triangles, first row, last row) pieces of at most
-    :data:`_TIN_CHUNK` bins: all of them at once, or a single huge one in bands."""
-    if len(t) > 1 or nbins[t[0]] <= _TIN_CHUNK:
-        yield t, r0[t], r1[t]
-        return
-    rows = max(1, _TIN_CHUNK // int(bw[t[0]]))
-    for lo in range(int(r0[t[0]]), int(r1[t[0]]) + 1, rows):
-        hi = min(lo + rows - 1, int(r1[t[0]]))
-        yield t, np.array([lo]), np.array([hi])
+    transform = barycentric_transforms(tri.points, tri.simplices, mon.sub(0.0, 0.3))
+    try:
+        tri._transform = transform        # what the ``transform`` property caches
+    except AttributeError:
+        pass
+    sim = tri.simplices
+    n = len(qx)
+    sub = mon.sub(0.3, 1.0)
+    for s in range(0, n, _TIN_CHUNK):
+        e = min(s + _TIN_CHUNK, n)
+        q = np.column_stack([qx[s:e], qy[s:e]])
+        k = tri.find_simplex(q)
+        ok = np.flatnonzero(k >= 0)
+        k = k[ok]
+        d = q[ok] - transform[k, 2]
+        l0 = transform[k, 0, 0] * d[:, 0] + transform[k, 0, 1] * d[:, 1]
+        l1 = transform[k, 1, 0] * d[:, 0] + transform[k, 1, 1] * d[:, 1]
+        out[s + ok] = l0 * z[sim[k, 0]] + l1 * z[sim[k, 1]] + (1.0 - l0 - l1) * z[sim[k, 2]]
+        sub.step(e / n)
 
 
 def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,

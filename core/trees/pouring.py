@@ -1436,6 +1436,30 @@ def _label_max(values, labels, n):
 _TOP_COMPONENT = True
 
 
+def _segment_components(idx, lab, H, W):
+    """Connected parts (8-neighbours of the same segment) of the cells ``idx`` (flat indices
+    into an ``H x W`` raster, sorted) with segment labels ``lab``: one id per cell."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    pos = np.full(H * W, -1, dtype=np.int64)
+    pos[idx] = np.arange(len(idx))
+    r, c = np.divmod(idx, W)
+    rows, cols = [], []
+    for dr, dc in ((0, 1), (1, -1), (1, 0), (1, 1)):     # each neighbour pair once
+        rr, cc = r + dr, c + dc
+        inside = (rr < H) & (cc >= 0) & (cc < W)
+        j = np.full(len(idx), -1, dtype=np.int64)
+        j[inside] = pos[rr[inside] * W + cc[inside]]
+        ok = j >= 0
+        ok[ok] = lab[j[ok]] == lab[ok]
+        rows.append(np.flatnonzero(ok))
+        cols.append(j[ok])
+    rows, cols = np.concatenate(rows), np.concatenate(cols)
+    graph = coo_matrix((np.ones(len(rows), np.int8), (rows, cols)), shape=(len(idx), len(idx)))
+    return connected_components(graph, directed=False)[1]
+
+
 def _top_centroids(seg, s, top_rc, top_value, depth):
     """Centroid (pixel coordinates) of each segment's cells within ``depth`` of its top.
 
@@ -1452,18 +1476,13 @@ def _top_centroids(seg, s, top_rc, top_value, depth):
     if _TOP_COMPONENT and len(idx):
         # only the part of the top region around the highest cell: two tops of one segment
         # (palms merged across a shallow saddle) would put the tree between them
-        from scipy import ndimage
-
-        mask = np.zeros(H * W, dtype=bool)
-        mask[idx] = True
-        comp, _nc = ndimage.label(mask.reshape(H, W), structure=np.ones((3, 3), bool))
-        comp = comp.ravel()
+        comp = _segment_components(idx, lab, H, W)
         vals = s.ravel()[idx]
         o = np.lexsort((-vals, lab))                  # per segment, its highest near cell first
         first = np.r_[True, lab[o][1:] != lab[o][:-1]]
         top_comp = np.zeros(n + 1, dtype=comp.dtype)
-        top_comp[lab[o][first]] = comp[idx[o][first]]
-        keep = comp[idx] == top_comp[lab]
+        top_comp[lab[o][first]] = comp[o][first]
+        keep = comp == top_comp[lab]
         idx, lab = idx[keep], lab[keep]
     r, c = np.divmod(idx, W)
     cnt = np.bincount(lab, minlength=n + 1)[1:].astype(np.float64)
