@@ -529,3 +529,18 @@ def test_the_default_smoothing_is_in_metres_so_it_holds_at_every_cell_size(facto
         if factor == 4:
             old = core.detect_trees(c, g2, core.PouringParams(smoothing_window=11 * g2.cell))
             assert core.match_trees(ref, np.column_stack([old.x, old.y]), 2.0).mapping_accuracy < 0.3
+
+
+def test_a_crown_scale_survives_json():
+    """The tiles keep the estate's crown scale as JSON (NaN fields included) and read it back equal."""
+    import json
+    from dataclasses import asdict
+
+    chm, g, _ref = _forest(0)
+    scale = core.trees.pouring.estimate_crown_scale(chm, g)
+    assert scale.lattice_spacing == pytest.approx(5.0, abs=0.1)       # the forest's 5 m planting grid
+    assert core.trees.pouring.CrownScale.from_dict(json.loads(json.dumps(asdict(scale)))) == scale
+    scale = core.trees.pouring.estimate_crown_scale(chm, g, lattice=False)
+    assert scale.valid and math.isnan(scale.lattice_spacing)          # NaN in JSON and back
+    back = core.trees.pouring.CrownScale.from_dict(json.loads(json.dumps(asdict(scale))))
+    assert back == scale

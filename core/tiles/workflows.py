@@ -112,16 +112,21 @@ def minimum_buffer(kind: str, params) -> float:
 
     ``ground`` and ``orchard``: 10 cloth cells of the (coarse) cloth, at
     least 20 m (CSF's edge effects); ``palm``: the largest crown (twice
-    ``max_crown_radius``) plus half the smoothing window, at least 20 m
-    when the ground comes from a cloth simulation.
+    ``max_crown_radius``, or twice the default spacing when it is
+    automatic) plus half the smoothing window and the top window (the
+    automatic ones at ``default_spacing``), at least 20 m when the ground
+    comes from a cloth simulation.
     """
     if kind == "ground":
         return max(20.0, 10 * params.cloth_resolution)
     if kind == "orchard":
         return max(20.0, 10 * params.coarse_resolution)
     p = params.pouring
-    crown = 2 * p.max_crown_radius + 0.5 * p.smoothing_window + p.top_radius
-    return max(20.0, crown)
+    s = p.default_spacing
+    radius = p.max_crown_radius if p.max_crown_radius > 0 else max(3.0, s)
+    window = p.smoothing_window if p.smoothing_window > 0 else 6 * p.smoothing_scale * s
+    top = p.top_window * s if p.top_window > 0 else p.top_radius
+    return max(20.0, 2 * radius + 0.5 * window + top)
 
 
 def estimate_tile_memory(kind: str, points: float, side: float, cells: Sequence[float]) -> float:
@@ -481,13 +486,12 @@ def palm_inventory_tiles(inputs, folder: str, params=None, model_path: Optional[
 
 
 def _crown_scale_from(fields):
-    """A CrownScale from its marker's fields (None stays None; NaN is ``math.nan``)."""
+    """A CrownScale from its marker's fields (None stays None)."""
     if not fields:
         return None
     from ..trees.pouring import CrownScale
 
-    return CrownScale(**{k: (math.nan if isinstance(v, float) and v != v else v)
-                         for k, v in fields.items()})
+    return CrownScale.from_dict(fields)
 
 
 def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,

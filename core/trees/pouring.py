@@ -364,6 +364,17 @@ class CrownScale:
     first_spacing: float = math.nan
     lattice_spacing: float = math.nan
 
+    @classmethod
+    def from_dict(cls, fields: dict) -> "CrownScale":
+        """The scale from ``dataclasses.asdict`` of one (read back from JSON, say).
+
+        Every NaN becomes ``math.nan``, the object :func:`estimate_crown_scale`
+        uses, so that the reloaded scale compares equal to the original (NaN
+        is not equal to itself, but a field holding the same object is).
+        """
+        return cls(**{k: (math.nan if isinstance(v, float) and v != v else v)
+                      for k, v in fields.items()})
+
     @property
     def valid(self) -> bool:
         return bool(math.isfinite(self.spacing) and self.spacing > 0)
