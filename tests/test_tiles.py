@@ -294,6 +294,26 @@ def test_a_damaged_file_fails_its_tiles_by_name_and_the_rest_completes(scenes, c
         assert os.path.exists(tile_paths(out, "ground", name)["cloud"])
 
 
+def test_a_damaged_file_under_the_fullest_palm_tile_is_reported_by_name(scenes, client, tmp_path):
+    """The tile that sets the estate's crown scale runs first; when it cannot read its points the
+    run goes on (every tile then estimates its own scale) and reports the file like any other."""
+    from grove.core import trees
+    from grove.core.tiles import TilesFailed, palm_inventory_tiles
+
+    folder = tmp_path / "in"
+    shutil.copytree(scenes["palm"], folder)
+    for name in ("p00.laz", "p01.laz", "p10.laz", "p11.laz"):     # every tile reads a damaged file
+        data = (folder / name).read_bytes()
+        (folder / name).write_bytes(data[: len(data) // 3])
+    lines = []
+    with pytest.raises(TilesFailed, match=r"p\d\d\.laz") as info:
+        palm_inventory_tiles(str(folder), str(tmp_path / "out"), trees.PalmInventoryParams(),
+                             tile_size=60, buffer=30, client=client, log=lines.append)
+    assert any("failed before the others" in line and "its own crown scale" in line for line in lines)
+    assert sorted(info.value.failed) == sorted(info.value.result.tiles)
+    assert not os.path.exists(tmp_path / "out" / ".grove-tiles" / "crown_scale.json")
+
+
 def test_a_worker_killed_mid_run_is_replaced_and_the_result_complete(scenes, tmp_path):
     from grove.core import CSF
     from grove.core.tiles import ClusterParams, connect, ground_tiles
