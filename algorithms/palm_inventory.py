@@ -98,6 +98,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         inp = self.input_path(parameters, self.INPUT, context)
         params = palm_params_from(self, parameters, context)
         self.check_smoothing(feedback, params.pouring)
+        self.check_palm_resolution(feedback, params)
         chm_path = raster_output(self, parameters, self.OUTPUT_CHM, context, [inp])
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         model = None

@@ -87,6 +87,7 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
         inputs, folder, tile_size, buffer, cluster = tile_settings(self, parameters, context)
         params = palm_params_from(self, parameters, context)
         self.check_smoothing(feedback, params.pouring)
+        self.check_palm_resolution(feedback, params)
         chm = raster_destination(self, parameters, self.OUTPUT_CHM, context)
         model = self.parameterAsFile(parameters, self.MODEL, context) or None
         if model:

@@ -1070,12 +1070,12 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Bodenklassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/_base.py" line="443"/>
+        <location filename="../algorithms/_base.py" line="456"/>
         <source>Crown spacing estimated from the CHM: {0:.2f} m.</source>
         <translation>Aus dem Kronenhöhenmodell geschätzter Kronenabstand: {0:.2f} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/_base.py" line="447"/>
+        <location filename="../algorithms/_base.py" line="460"/>
         <source>The canopy shows a planting grid: {0:.1f} m² per tree (a spacing of {1:.2f} m).</source>
         <translation>Das Kronendach zeigt ein Pflanzraster: {0:.1f} m² je Baum (ein Abstand von {1:.2f} m).</translation>
     </message>
@@ -1088,6 +1088,11 @@ Starten Sie QGIS danach neu.</translation>
         <location filename="../algorithms/_base.py" line="434"/>
         <source>SMOOTHING_SIZE is {0:g} m (sigma {1:.2f} m), wide enough to merge neighbouring crowns. It is a length in metres since Grove 0.1.0, no longer a number of pixels: 11 px at 0.25 m are 2.75 m; 0 chooses it from the crowns.</source>
         <translation>SMOOTHING_SIZE ist {0:g} m (Sigma {1:.2f} m), breit genug, um benachbarte Kronen zu verschmelzen. Seit Grove 0.1.0 ist es eine Länge in Metern, keine Anzahl von Pixeln mehr: 11 px bei 0.25 m sind 2.75 m; 0 wählt es nach den Kronen.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/_base.py" line="445"/>
+        <source>RESOLUTION is {0:g} m. The palm defaults were chosen on canopy height models of 0.25 m cells; on coarser ones the crown spacing is estimated too small where crowns touch (at 0.5 m the worst of 96 test plantations fell from 0.93 to 0.79 in mapping accuracy). Keep 0.25 m unless the cloud is too sparse for it.</source>
+        <translation>RESOLUTION ist {0:g} m. Die Standardwerte für Palmen wurden auf Kronenhöhenmodellen mit Zellen von 0.25 m gewählt; auf gröberen wird der Kronenabstand dort, wo sich Kronen berühren, zu klein geschätzt (bei 0.5 m fiel die Kartiergenauigkeit der schlechtesten von 96 Testplantagen von 0.93 auf 0.79). Behalten Sie 0.25 m bei, sofern die Punktwolke dafür nicht zu dünn ist.</translation>
     </message>
 </context>
 <context>
@@ -1937,7 +1942,7 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Voxelgröße (m, 0 = aus)</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="140"/>
+        <location filename="../algorithms/palm_inventory.py" line="141"/>
         <source>Palms</source>
         <translation>Palmen</translation>
     </message>
@@ -1962,32 +1967,32 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Boden aus</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="106"/>
+        <location filename="../algorithms/palm_inventory.py" line="107"/>
         <source>The model file &apos;{0}&apos; does not exist.</source>
         <translation>Die Modelldatei '{0}' existiert nicht.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="110"/>
+        <location filename="../algorithms/palm_inventory.py" line="111"/>
         <source>Reading the point cloud</source>
         <translation>Lese die Punktwolke</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="120"/>
+        <location filename="../algorithms/palm_inventory.py" line="121"/>
         <source>{0} of {1} points used; ground from {2}; {3} palms.</source>
         <translation>{0} von {1} Punkten verwendet; Boden aus {2}; {3} Palmen.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="126"/>
+        <location filename="../algorithms/palm_inventory.py" line="127"/>
         <source>No tree top reaches the minimum height of {0:g} m: the outputs are empty. Lower MIN_HEIGHT or check the cloud&apos;s ground classification.</source>
         <translation>Keine Baumspitze erreicht die Mindesthöhe von {0:g} m: Die Ausgaben sind leer. Verringern Sie MIN_HEIGHT oder prüfen Sie die Bodenklassifizierung der Punktwolke.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="133"/>
+        <location filename="../algorithms/palm_inventory.py" line="134"/>
         <source>Writing the outputs</source>
         <translation>Schreibe die Ausgaben</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="139"/>
+        <location filename="../algorithms/palm_inventory.py" line="140"/>
         <source>Canopy height</source>
         <translation>Kronenhöhe</translation>
     </message>
@@ -2047,7 +2052,7 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Verwendetes Gauß-Glättungsfenster (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory.py" line="122"/>
+        <location filename="../algorithms/palm_inventory.py" line="123"/>
         <source>Gaussian window {0:.2f} m (sigma {1:.2f} m).</source>
         <translation>Gauß-Fenster {0:.2f} m (Sigma {1:.2f} m).</translation>
     </message>
@@ -2090,12 +2095,12 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Boden (wenn eine Kachel keine Bodenklasse hat)</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="126"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="127"/>
         <source>Palms</source>
         <translation>Palmen</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="129"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="130"/>
         <source>Crowns</source>
         <translation>Kronen</translation>
     </message>
@@ -2110,47 +2115,47 @@ Starten Sie QGIS danach neu.</translation>
         <translation>Anzahl der Palmen</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="94"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="95"/>
         <source>The model file &apos;{0}&apos; does not exist.</source>
         <translation>Die Modelldatei '{0}' existiert nicht.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="99"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="100"/>
         <source>Ground, canopy height and pouring in tiles</source>
         <translation>Boden, Kronenhöhe und Pouring in Kacheln</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="106"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="107"/>
         <source>Crown spacing estimated on the fullest tile and used by every tile: {0:.2f} m.</source>
         <translation>Kronenabstand, auf der Kachel mit den meisten Punkten geschätzt und für jede Kachel verwendet: {0:.2f} m.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="108"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="109"/>
         <source>{0} tiles, {1} points; ground from {2}; {3} palms.</source>
         <translation>{0} Kacheln, {1} Punkte; Boden aus {2}; {3} Palmen.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="111"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="112"/>
         <source>The tiles took their ground from different sources ({0}): some files have ground points (class 2) and others not. Classify the ground of every file the same way first for an even result.</source>
         <translation>Die Kacheln haben ihren Boden aus verschiedenen Quellen bezogen ({0}): Einige Dateien haben Bodenpunkte (Klasse 2), andere nicht. Klassifizieren Sie zuerst den Boden aller Dateien auf dieselbe Weise, um ein einheitliches Ergebnis zu erhalten.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="116"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="117"/>
         <source>No tree top reaches the minimum height of {0:g} m: the outputs are empty. Lower MIN_HEIGHT or check the clouds&apos; ground classification.</source>
         <translation>Keine Baumspitze erreicht die Mindesthöhe von {0:g} m: Die Ausgaben sind leer. Verringern Sie MIN_HEIGHT oder prüfen Sie die Bodenklassifizierung der Punktwolken.</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="121"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="122"/>
         <source>Writing the trees</source>
         <translation>Schreibe die Bäume</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="132"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="133"/>
         <source>Canopy height</source>
         <translation>Kronenhöhe</translation>
     </message>
     <message>
-        <location filename="../algorithms/palm_inventory_tiles.py" line="145"/>
+        <location filename="../algorithms/palm_inventory_tiles.py" line="146"/>
         <source>The tree output could not be created. Check its file name and format.</source>
         <translation>Die Baumausgabe konnte nicht erstellt werden. Prüfen Sie Dateiname und Format.</translation>
     </message>

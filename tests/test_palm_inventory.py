@@ -148,8 +148,15 @@ def test_bare_ground_gives_empty_output_with_warning(tmp_path, run_alg):
                   feedback=fb)
     assert res["TREE_COUNT"] == 0
     assert any("minimum height" in w for w in fb.warnings)
+    assert not any("RESOLUTION is" in w for w in fb.warnings)
     _, feats, _, _ = _trees(res["OUTPUT_TREES"])
     assert feats == []
+    # a CHM coarser than the defaults were chosen on is warned about (and still runs)
+    fb.warnings.clear()
+    res = run_alg("grove:palminventory", {"INPUT": src, "RESOLUTION": 0.5,
+                                          "OUTPUT_TREES": str(tmp_path / "p2.gpkg")}, feedback=fb)
+    assert res["TREE_COUNT"] == 0
+    assert any("RESOLUTION is 0.5 m" in w and "0.25 m" in w for w in fb.warnings), fb.warnings
 
 
 def test_geographic_cloud_is_refused(tmp_path, run_alg):
