@@ -33,6 +33,7 @@ Usage::
 
     .venv/bin/python benchmarks/accuracy_matrix.py               # family + real plots
     .venv/bin/python benchmarks/accuracy_matrix.py --real        # real plots only
+    .venv/bin/python benchmarks/accuracy_matrix.py --real --cells 1,2,4   # at 0.25, 0.5 and 1 m cells
     .venv/bin/python benchmarks/accuracy_matrix.py --quick       # 3 members, 2 densities, 1 seed
 """
 
@@ -268,7 +269,20 @@ def _read_dtm(path):
     return a, (tr.c, tr.f, tr.a)
 
 
-def real(log):
+def coarsen(chm, g, factor):
+    """A CHM of ``factor`` times larger cells: the highest of each block (a CHM built at that cell)."""
+    from grove import core
+
+    if factor == 1:
+        return chm, g
+    h, w = (n // factor * factor for n in chm.shape)
+    c = np.where(np.isfinite(chm), chm, -np.inf)[:h, :w]
+    c = c.reshape(h // factor, factor, w // factor, factor).max(axis=(1, 3))
+    c = np.where(np.isfinite(c), c, np.nan).astype(np.float32)
+    return c, core.GridSpec(g.xmin, g.ymax, g.cell * factor, w // factor, h // factor)
+
+
+def real(log, factor=1):
     from grove import core
 
     groups = {"NEON (tuning: TEAK_043-046)": [], "NEON (validation: the other 5)": [],
@@ -278,7 +292,10 @@ def real(log):
                else "NEON (validation: the other 5)"].append(p)
     groups["MixedConifer (validation)"] = list(mixed_conifer())
     groups["UAS PNW (tuning; recall)"] = list(uas_pnw())
-    methods = {"Grove (pouringtrees defaults)": lambda c, g: _xyh(core.detect_trees(c, g, core.PouringParams()))}
+    methods = {"Grove (pouringtrees defaults)": lambda c, g: _xyh(core.detect_trees(c, g, core.PouringParams())),
+               # the default before 0.1.0: a window of 11 pixels, whatever the cell size
+               "Grove, 11 px window (before)": lambda c, g: _xyh(core.detect_trees(
+                   c, g, core.PouringParams(smoothing_window=11 * g.cell)))}
     for v in lidr_lmf.VARIANTS:
         methods[v] = (lambda v: lambda c, g: lidr_lmf.run_variant(v, c, g))(v)
     res = []
@@ -289,7 +306,7 @@ def real(log):
         for mname, f in methods.items():
             tot = np.zeros(3)
             for _name, chm, g, ref, ref_h in plots:
-                xy, h = f(chm, g)
+                xy, h = f(*coarsen(chm, g, factor))
                 s = _score(ref, ref_h, xy, h)
                 tot += (s["n_ref"], s["n_det"], s["pairs"])
             d = tot[0] + tot[1] - tot[2]
@@ -321,6 +338,8 @@ def main(argv=None):
     ap.add_argument("--real", action="store_true", help="real plots only")
     ap.add_argument("--family", action="store_true", help="the plantation family only")
     ap.add_argument("--quick", action="store_true", help="3 members, 2 densities, 1 seed")
+    ap.add_argument("--cells", default="1", help="real plots: CHM cells as multiples of 0.25 m, "
+                    "e.g. 1,2,4 for 0.25, 0.5 and 1 m (the highest of each block)")
     args = ap.parse_args(argv)
     os.makedirs(OUT, exist_ok=True)
 
@@ -337,10 +356,12 @@ def main(argv=None):
         print(f"## Plantation family, validation seeds {', '.join(map(str, seeds))}\n")
         print(family_table(rows, members, densities) + "\n")
     if not args.family:
-        res = real(log)
-        json.dump(res, open(os.path.join(OUT, "real.json"), "w"), indent=1)
-        print("## Real plots\n")
-        print(real_table(res))
+        for factor in (int(x) for x in args.cells.split(",")):
+            res = real(log, factor)
+            tag = "" if factor == 1 else f"_x{factor}"
+            json.dump(res, open(os.path.join(OUT, f"real{tag}.json"), "w"), indent=1)
+            print(f"## Real plots, CHM cells of {0.25 * factor:g} m\n")
+            print(real_table(res) + "\n")
 
 
 if __name__ == "__main__":
