@@ -374,7 +374,8 @@ def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, 
 
 
 def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=None, progress=None,
-             is_cancelled=None, log: Callable = None, check_paths: Sequence[str] = ()) -> RunResult:
+             is_cancelled=None, log: Callable = None, check_paths: Sequence[str] = (),
+             done_before: int = 0) -> RunResult:
     """Run tile jobs (:mod:`.jobs`) on Dask; finished tiles of an earlier run are skipped.
 
     Parameters
@@ -388,6 +389,9 @@ def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=No
         Progress per tile.
     log : callable, optional
         Receives lines of text (tiles done, failed).
+    done_before : int
+        Tiles of the same run finished before these jobs (counted in the log's
+        "Tile ... done (k of n)").
 
     Returns
     -------
@@ -426,8 +430,8 @@ def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=No
                                                 f"{bad_files[bad[0].path]}")
                 continue
             tasks[job.tile.name] = (run_job, job)
-        n = len(tasks)
-        count = [0]
+        n = len(tasks) + done_before
+        count = [done_before]
 
         def tell(name, res):
             count[0] += 1

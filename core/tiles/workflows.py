@@ -250,7 +250,7 @@ def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, ch
             log(f"{len(tiles)} tile(s) of {tiling.tile_size:g} m with a {tiling.buffer:g} m buffer; "
                 f"about {need / 1024 ** 3:.2f} GiB per tile at most.")
         run = run_jobs(jobs, cluster, client=client, progress=mon.sub(0.0, 0.9 if after else 1.0),
-                       log=log)
+                       log=log, done_before=len(first or {}))
         summaries = dict(first or {}, **run.summaries)
         summaries = {t.name: summaries[t.name] for t in tiles if t.name in summaries}
         result = TilesResult(folder=folder, tiles=[t.name for t in tiles], tile_size=tiling.tile_size,
