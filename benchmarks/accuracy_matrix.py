@@ -282,9 +282,8 @@ def coarsen(chm, g, factor):
     return c, core.GridSpec(g.xmin, g.ymax, g.cell * factor, w // factor, h // factor)
 
 
-def real(log, factor=1):
-    from grove import core
-
+def real_plots():
+    """``{group: [(name, chm, grid, ref, ref_h), ...]}`` of the real plots (read once per run)."""
     groups = {"NEON (tuning: TEAK_043-046)": [], "NEON (validation: the other 5)": [],
               "MixedConifer (validation)": [], "UAS PNW (tuning; recall)": []}
     for p in neon_plots():
@@ -292,6 +291,13 @@ def real(log, factor=1):
                else "NEON (validation: the other 5)"].append(p)
     groups["MixedConifer (validation)"] = list(mixed_conifer())
     groups["UAS PNW (tuning; recall)"] = list(uas_pnw())
+    return groups
+
+
+def real(log, factor=1, groups=None):
+    from grove import core
+
+    groups = real_plots() if groups is None else groups
     methods = {"Grove (pouringtrees defaults)": lambda c, g: _xyh(core.detect_trees(c, g, core.PouringParams())),
                # the default before 0.1.0: a window of 11 pixels, whatever the cell size
                "Grove, 11 px window (before)": lambda c, g: _xyh(core.detect_trees(
@@ -303,10 +309,11 @@ def real(log, factor=1):
         if not plots:
             log(f"{gname}: no data in {SHARED}")
             continue
+        coarse = [coarsen(chm, g, factor) for _name, chm, g, _ref, _h in plots]
         for mname, f in methods.items():
             tot = np.zeros(3)
-            for _name, chm, g, ref, ref_h in plots:
-                xy, h = f(*coarsen(chm, g, factor))
+            for (c, g), (_name, _chm, _g, ref, ref_h) in zip(coarse, plots):
+                xy, h = f(c, g)
                 s = _score(ref, ref_h, xy, h)
                 tot += (s["n_ref"], s["n_det"], s["pairs"])
             d = tot[0] + tot[1] - tot[2]
@@ -356,8 +363,9 @@ def main(argv=None):
         print(f"## Plantation family, validation seeds {', '.join(map(str, seeds))}\n")
         print(family_table(rows, members, densities) + "\n")
     if not args.family:
+        groups = real_plots()
         for factor in (int(x) for x in args.cells.split(",")):
-            res = real(log, factor)
+            res = real(log, factor, groups)
             tag = "" if factor == 1 else f"_x{factor}"
             json.dump(res, open(os.path.join(OUT, f"real{tag}.json"), "w"), indent=1)
             print(f"## Real plots, CHM cells of {0.25 * factor:g} m\n")

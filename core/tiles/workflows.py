@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import time
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
@@ -485,18 +484,8 @@ def palm_inventory_tiles(inputs, folder: str, params=None, model_path: Optional[
             close(client, local)
 
 
-def _crown_scale_from(fields):
-    """A CrownScale from its marker's fields (None stays None)."""
-    if not fields:
-        return None
-    from ..trees.pouring import CrownScale
-
-    return CrownScale.from_dict(fields)
-
-
 def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
               cluster, client, mon, log):
-    scale = None
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
     first = {}
     estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
@@ -505,45 +494,42 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
         # sides of every seam: the fullest tile runs first, on its own estimate (its canopy
         # height model, buffer included), and hands that estimate to every other tile; it is
         # kept in the output folder, so that a rerun of the same run does not estimate it again
-        from dataclasses import asdict, replace
+        from dataclasses import replace
 
+        from ..trees.pouring import CrownScale
         from .jobs import run_job
 
         marker = os.path.join(folder, MARKERS, "crown_scale.json")
-        done = done_summary(marker, sig)
+        kept = done_summary(marker, sig)
         fullest = max(tiles, key=lambda t: t.expected_points)
-        if done is not None:
-            scale = _crown_scale_from(done.get("crown_scale"))
+        fields = None
+        if kept is not None:
+            fields = kept.get("crown_scale")
         else:
             job = PalmJob(tile=fullest, folder=folder, signature=signature_of(sig, fullest.name, bool(chm)),
                           horizontal=units.horizontal, params=params, model_path=model_path,
                           chm=bool(chm))
-            future = client.submit(run_job, job, pure=False)
-            while not future.done():
-                if mon.cancelled():
-                    future.cancel()
-                    mon.check()
-                time.sleep(0.1)
-            try:
-                summary = future.result()
-            except Exception as exc:  # noqa: BLE001 (the tile runs again below, with retries and its report)
-                summary = None
+            results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
+                                        mon.sub(0.0, 0.1))
+            summary = results.get(fullest.name)
+            if summary is None:                   # it runs again below, and is reported there
                 if log is not None:
-                    log(f"Tile {fullest.name} failed before the others ({type(exc).__name__}: {exc}); "
+                    log(f"Tile {fullest.name} failed before the others ({failed.get(fullest.name)}); "
                         "every tile estimates its own crown scale.")
-            if summary is not None:
-                if not summary.get("skipped"):        # run now, not kept from an interrupted run
+            else:
+                if not summary.get("skipped"):    # run now, not kept from an interrupted run
                     first[fullest.name] = summary
-                scale = _crown_scale_from(summary.get("crown_scale"))
-                write_marker(marker, sig, {"crown_scale": asdict(scale) if scale is not None else None})
+                fields = summary.get("crown_scale")
+                write_marker(marker, sig, {"crown_scale": fields})
                 if log is not None:
                     log(f"Tile {fullest.name} done first: it sets the estate's crown scale.")
+        scale = CrownScale.from_dict(fields) if fields else None
         mon.report(0.1)
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))
             if log is not None:
                 log(f"crown spacing {scale.spacing:.2f} m ("
-                    + ("kept from the first run" if done is not None else
+                    + ("kept from the first run" if kept is not None else
                        f"estimated on tile {fullest.name}") + "), used by every tile")
     jobs = [PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
                     horizontal=units.horizontal, params=params, model_path=model_path, chm=bool(chm))

@@ -1444,9 +1444,6 @@ def _label_max(values, labels, n):
     return out
 
 
-_TOP_COMPONENT = True
-
-
 def _segment_components(idx, lab, H, W):
     """Connected parts (8-neighbours of the same segment) of the cells ``idx`` (flat indices
     into an ``H x W`` raster, sorted) with segment labels ``lab``: one id per cell."""
@@ -1484,7 +1481,7 @@ def _top_centroids(seg, s, top_rc, top_value, depth):
     lab = flat[idx]
     near = s.ravel()[idx] >= (top_value[lab - 1] - depth)
     idx, lab = idx[near], lab[near]
-    if _TOP_COMPONENT and len(idx):
+    if len(idx):
         # only the part of the top region around the highest cell: two tops of one segment
         # (palms merged across a shallow saddle) would put the tree between them
         comp = _segment_components(idx, lab, H, W)
