@@ -6,8 +6,8 @@
    generator tile, so the layout is continuous across the files and memory
    stays bounded); generated once and reused (``estate/complete.json``).
 2. **Single cloud**: the single-cloud verb (``palm_inventory_cloud`` /
-   ``classify_cloud`` / ``orchard_map_file``) on one file of the estate's
-   middle, in a subprocess (second run timed, after a warm-up that compiles
+   ``classify_cloud`` / ``orchard_map_file``) on the core of the estate's
+   fullest tile, in a subprocess (second run timed, after a warm-up that compiles
    the kernels; peak RSS from ``wait4``).
 3. **Tiled**: the tiled workflow over the whole estate on a LocalCluster of
    ``--workers`` workers (one thread each), default tile size and buffer:
@@ -106,16 +106,30 @@ def generate(folder, points, files, density, seed, workflow):
     return info
 
 
-def single_cloud(path, workflow):
+def single_cloud(path, workflow, workers):
+    """The single-cloud verb on ``path`` in a subprocess with a worker's threads.
+
+    A local worker has one thread, ``NUMBA_NUM_THREADS`` = cores / workers for the
+    compiled kernels and one BLAS thread (Dask's worker environment); the reference gets
+    the same, so "per worker / single" compares like with like.
+    """
     code = SINGLE.format(path=path, workflow=workflow)
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    threads = str(max(1, (os.cpu_count() or 1) // workers))
+    env = dict(os.environ, NUMBA_NUM_THREADS=threads, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1",
+               OPENBLAS_NUM_THREADS="1")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     if proc.returncode:
         raise RuntimeError(proc.stderr[-3000:])
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def one_tile(estate, folder, workflow, tile_size, buffer):
-    """The points of the core of the estate's middle tile (default tiling) as a LAZ file."""
+    """The points of the core of the estate's fullest tile (default tiling) as a LAZ file.
+
+    The fullest, not the middle one: with tiles aligned to multiples of the tile size,
+    the middle tile of the list can be a thin edge tile, whose few points make the
+    single-cloud rate unrepresentative.
+    """
     from grove.core import occupancy, trees, write_cloud
     from grove.core.tiles import DEFAULT_BUFFER, Tiling, auto_tile_size, make_tiles, read_box, read_catalog
 
@@ -131,7 +145,7 @@ def one_tile(estate, folder, workflow, tile_size, buffer):
         cells, quantum = (p.cell_size, p.fine_resolution), (p.cell_size, p.coarse_resolution, p.fine_resolution)
     size = tile_size or auto_tile_size(workflow, cat.density, buffer, cells, quantum)
     tiles = make_tiles(cat, Tiling(size, buffer, quantum))
-    mid = tiles[len(tiles) // 2]
+    mid = max(tiles, key=lambda t: t.expected_points)
     path = os.path.join(folder, f"one_tile_{workflow}.laz")
     if not os.path.exists(path):
         write_cloud(read_box(mid.files, mid.core), path)
@@ -201,7 +215,7 @@ def main():
     if not args.skip_single:
         middle = one_tile(estate, args.folder, args.workflow, args.tile_size, args.buffer)
         print(f"Single cloud: {args.workflow} on the core of one tile ({os.path.basename(middle)})")
-        single = single_cloud(middle, args.workflow)
+        single = single_cloud(middle, args.workflow, args.workers)
         print(f"  {single['points']:,} points in {single['seconds']:.1f} s, peak "
               f"{single['maxrss'] / 1024 ** 3:.2f} GiB")
     out = os.path.join(args.folder, f"out_{args.workflow}")
@@ -218,6 +232,8 @@ def main():
     if single:
         report["single_throughput"] = single["points"] / single["seconds"]
         report["ratio"] = tp_worker / report["single_throughput"]
+        # the work a worker does: points read (buffer included) per second of its jobs
+        report["ratio_read"] = run["read"] / run["job_seconds"] / report["single_throughput"]
     proj = {}
     for total in (1e9, 1e10):
         for workers in (2, 8, 32, 128):
@@ -238,6 +254,7 @@ def main():
         print(f"| single cloud ({single['points']:,} points) | {report['single_throughput']:,.0f} points/s, "
               f"peak {single['maxrss'] / gib:.2f} GiB |")
         print(f"| per worker / single | {report['ratio']:.0%} |")
+        print(f"| in the jobs, per point read / single | {report['ratio_read']:.0%} |")
     print(f"| points read per point kept (buffer) | {report['read_per_point']:.2f} |")
     print(f"| peak RSS per worker | {', '.join(f'{v / gib:.2f}' for v in run['worker_maxrss'])} GiB "
           f"(largest tile {run['tile_points_max']:,} points, {run['tile_seconds_max']:.0f} s) |")

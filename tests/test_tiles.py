@@ -381,6 +381,18 @@ def test_local_workers_import_this_grove(client):
     assert set(where.values()) == {grove.core.__file__}
 
 
+def test_local_workers_keep_glibcs_malloc_thresholds(client):
+    # Dask's nanny sets MALLOC_TRIM_THRESHOLD_=65536 for its workers; with it a palm tile
+    # took 1.7 times as long (every large temporary array mapped and faulted in anew)
+    import dask
+
+    assert dask.config.get("distributed.nanny.pre-spawn-environ")["MALLOC_TRIM_THRESHOLD_"] == 65536
+    seen = client.run(lambda: __import__("os").environ.get("MALLOC_TRIM_THRESHOLD_"))
+    assert len(seen) == 2 and set(seen.values()) == {None}
+    threads = client.run(lambda: __import__("os").environ.get("OPENBLAS_NUM_THREADS"))
+    assert set(threads.values()) == {"1"}           # the rest of Dask's worker environment stays
+
+
 # -- a real cluster: dask scheduler and two dask workers on 127.0.0.1 -------------------------
 
 
@@ -416,6 +428,16 @@ def test_a_real_cluster_gives_the_same_trees(scenes, palm_run, tmp_path):
         assert remote.extra["trees"] == local.extra["trees"] > 100
         assert {k: v["trees"] for k, v in remote.summaries.items()} == \
             {k: v["trees"] for k, v in local.summaries.items()}
+        # these workers were started by Dask's nanny (MALLOC_TRIM_THRESHOLD_=65536): the first
+        # job raised glibc's thresholds in each
+        from distributed import Client
+
+        with Client(address) as c:
+            seen = c.run(lambda: (__import__("os").environ.get("MALLOC_TRIM_THRESHOLD_"),
+                                  list(__import__("grove.core.tiles.jobs").core.tiles.jobs._MALLOC_DONE)))
+        assert all(env == "65536" for env, _ in seen.values())
+        assert ("65536", [True]) in seen.values()            # a worker that ran a job
+        assert all(done in ([], [True]) for _, done in seen.values())
     finally:
         for p in procs[::-1]:
             p.terminate()

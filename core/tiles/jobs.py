@@ -321,12 +321,47 @@ class PalmJob(_Job):
         return summary
 
 
+#: glibc's mallopt parameters, and the thresholds a worker started with
+#: MALLOC_TRIM_THRESHOLD_ gets instead (about where glibc's own adaptive ones settle)
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+_TRIM, _MMAP = 64 * 1024 ** 2, 32 * 1024 ** 2
+_MALLOC_DONE = []
+
+
+def keep_large_arrays_mapped() -> bool:
+    """Undo ``MALLOC_TRIM_THRESHOLD_`` in this worker process (glibc only); True if it did.
+
+    Dask's nanny starts every worker with ``MALLOC_TRIM_THRESHOLD_=65536``, which fixes
+    glibc's thresholds low: each freed block goes back to the system and each large
+    temporary array is mapped and faulted in anew, and a palm tile took 1.7 times as long
+    (benchmarks/tiles_scale.py).  Grove's local clusters start their workers without it
+    (:func:`.runner.connect`); on the workers of another cluster the first job sets the
+    thresholds once, to 32 MiB (mapping) and 64 MiB (trimming).
+    """
+    if _MALLOC_DONE or "MALLOC_TRIM_THRESHOLD_" not in os.environ:
+        return bool(_MALLOC_DONE and _MALLOC_DONE[0])
+    done = False
+    try:
+        import ctypes
+        import ctypes.util
+
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        mallopt = getattr(libc, "mallopt", None)
+        if mallopt is not None:
+            done = bool(mallopt(_M_MMAP_THRESHOLD, _MMAP)) and bool(mallopt(_M_TRIM_THRESHOLD, _TRIM))
+    except (OSError, AttributeError):  # pragma: no cover - not glibc
+        done = False
+    _MALLOC_DONE.append(done)
+    return done
+
+
 def run_job(job) -> dict:
     """Run ``job`` unless its marker says it is done; return its summary.
 
     The summary carries ``"tile"`` (the tile's name), ``"skipped"``
     (True when it was done before) and ``"seconds"`` (the job's time).
     """
+    keep_large_arrays_mapped()
     paths = job.paths
     summary = done_summary(paths["marker"], job.signature)
     if summary is not None:

@@ -244,8 +244,13 @@ def connect(cluster: ClusterParams, check_paths: Sequence[str] = (), log: Callab
         kwargs = {"memory_limit": int(cluster.memory_limit) if cluster.memory_limit else "auto",
                   # the compiled kernels' threads: the cores shared by the workers, not each all
                   "env": {"NUMBA_NUM_THREADS": str(max(1, (os.cpu_count() or 1) // cluster.n_workers))}}
+        # without Dask's MALLOC_TRIM_THRESHOLD_=65536: see jobs.keep_large_arrays_mapped
+        environ = {k: v for k, v in (dask.config.get("distributed.nanny.pre-spawn-environ",
+                                                     None) or {}).items()
+                   if k != "MALLOC_TRIM_THRESHOLD_"}
         with dask.config.set({"distributed.worker.daemon": False,
-                              "distributed.admin.system-monitor.gil.enabled": False}):
+                              "distributed.admin.system-monitor.gil.enabled": False,
+                              "distributed.nanny.pre-spawn-environ": environ}):
             try:
                 local = LocalCluster(n_workers=cluster.n_workers, threads_per_worker=1,
                                      processes=True, dashboard_address=":0",
