@@ -58,6 +58,16 @@ def add_ground_method(alg, default, label):
         defaultValue=default))
 
 
+def add_terrain_check(alg):
+    """TERRAIN_CHECK (advanced, default on): the palm heights against the cloth's terrain checked
+    with the adaptive filter (:attr:`grove.core.trees.PalmInventoryParams.terrain_check`)."""
+    from qgis.core import QgsProcessingParameterBoolean
+
+    alg.addParameter(_compat.set_advanced(QgsProcessingParameterBoolean(
+        "TERRAIN_CHECK", alg.tr("Check the cloth's terrain for the heights (adaptive filter)"),
+        defaultValue=True)))
+
+
 def ground_method(alg, parameters, context):
     return GROUND_METHODS[alg.parameterAsEnum(parameters, "GROUND_METHOD", context)]
 
@@ -313,4 +323,5 @@ def palm_params_from(alg, parameters, context):
         pouring=pouring_params_from(alg, parameters, context, base=trees.PALM_PARAMS),
         palm_classes=class_list(alg, parameters, "PALM_CLASSES", context, alg.tr("palm classes")),
         ground_classes=class_list(alg, parameters, "GROUND_CLASSES", context, alg.tr("ground classes")),
-        ground_method=ground_method(alg, parameters, context))
+        ground_method=ground_method(alg, parameters, context),
+        terrain_check=alg.parameterAsBool(parameters, "TERRAIN_CHECK", context))

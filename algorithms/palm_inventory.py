@@ -17,6 +17,7 @@ from ._params import (
     POURING_NAMES,
     add_ground_method,
     add_pouring_parameters,
+    add_terrain_check,
     number,
     palm_params_from,
     raster_output,
@@ -30,6 +31,8 @@ STEP_NAMES = {
                                                   "Ground: cloth simulation (no class 2 in the cloud)"),
     "Ground: adaptive filter": QT_TRANSLATE_NOOP("PalmInventoryAlgorithm",
                                                  "Ground: adaptive filter (no class 2 in the cloud)"),
+    "Heights: terrain check": QT_TRANSLATE_NOOP("PalmInventoryAlgorithm",
+                                                "Heights: checking the cloth's terrain with the adaptive filter"),
     "Canopy height model": QT_TRANSLATE_NOOP("PalmInventoryAlgorithm", "Canopy height model"),
     "Tree detection (pouring)": QT_TRANSLATE_NOOP("PalmInventoryAlgorithm", "Tree detection (pouring and ray correction)"),
 }
@@ -52,6 +55,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
     GROUND_SOURCE = "GROUND_SOURCE"
     PALM_CLASSES = "PALM_CLASSES"
     GROUND_METHOD = "GROUND_METHOD"
+    TERRAIN_CHECK = "TERRAIN_CHECK"
     GROUND_CLASSES = "GROUND_CLASSES"
 
     _name = "palminventory"
@@ -67,6 +71,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         add_pouring_parameters(self, PALM_PARAMS, include=("SMOOTHING_SIZE", "MIN_HEIGHT"))
         number(self, self.VOXEL_SIZE, self.tr("Voxel size (m, 0 = off)"), 0.1, 0.0)
         add_ground_method(self, 0, self.tr("Ground (when the cloud has no ground class)"))
+        add_terrain_check(self)
         self.addParameter(QgsProcessingParameterFile(
             self.MODEL, self.tr("Trained point classifier"),
             behavior=_compat.FILE_BEHAVIOR_FILE, extension="json", optional=True))
@@ -123,6 +128,11 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         feedback.pushInfo(self.tr("Gaussian window {0:.2f} m (sigma {1:.2f} m).").format(
             det.smoothing_window_used, det.smoothing_window_used / 6))
         self.report_crown_scale(feedback, det.crown_scale)
+        if result.terrain_checked > 0.01:
+            feedback.pushInfo(self.tr(
+                "The cloth lay more than 1 m below the checked terrain on {0:.0%} of the area (steep "
+                "slopes): the palm heights and the canopy height model are measured against the "
+                "checked terrain.").format(result.terrain_checked))
         if len(det) == 0:
             self.warn(feedback, self.tr(
                 "No tree top reaches the minimum height of {0:g} m: the outputs are empty. "

@@ -15,6 +15,7 @@ from ._params import (
     POURING_NAMES,
     add_ground_method,
     add_pouring_parameters,
+    add_terrain_check,
     number,
     palm_params_from,
 )
@@ -44,6 +45,7 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
     OUTPUT_CHM = "OUTPUT_CHM"
     TREE_COUNT = "TREE_COUNT"
     GROUND_METHOD = "GROUND_METHOD"
+    TERRAIN_CHECK = "TERRAIN_CHECK"
 
     _name = "palminventorytiles"
     _display = "Palm inventory in tiles (large areas)"
@@ -66,6 +68,7 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
         self.addParameter(_compat.set_advanced(QgsProcessingParameterString(
             self.GROUND_CLASSES, self.tr("Ground classes"), defaultValue="2")))
         add_ground_method(self, 0, self.tr("Ground (when a tile has no ground class)"))
+        add_terrain_check(self)
         add_pouring_parameters(self, PALM_PARAMS, advanced=("MAX_CROWN_RADIUS", "N_RAYS"), include=tuple(
             n for n in POURING_NAMES if n not in ("SMOOTHING_SIZE", "MIN_HEIGHT")) + ("RAY_CORRECTION",))
         add_tile_parameters(self, DEFAULT_BUFFER)

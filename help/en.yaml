@@ -345,10 +345,18 @@ palminventory: >-
   and faster steps, at most a few centimetres lower canopy.</dd><dt>Ground (GROUND_METHOD; default 0, cloth simulation)</dt><dd>When
   the cloud has no ground class and no model is given: 0, the paper's cloth simulation (2 m cloth, scene
   relief, class threshold 0.3 m); 1, the adaptive filter of <i>Classify ground (adaptive)</i>, which
-  follows slopes and terraces. On unclassified generated plantations the cloth put the palm heights up
-  to 15 m off on 15-25° slopes (median height error 0.36 m against 0.15 m with the adaptive filter),
-  while the adaptive filter took a closed canopy of interlocking crowns for ground in one scene of 144.
-  On slopes choose 1, or classify the ground first.</dd><dt>Model (optional)</dt><dd>A trained
+  follows slopes and terraces. The cloth hangs below 15-25° slopes, which TERRAIN_CHECK corrects for
+  the heights; the adaptive filter took a closed canopy of interlocking crowns for ground in one scene of
+  144 unclassified generated plantations.</dd><dt>Check the cloth's terrain for the heights (TERRAIN_CHECK;
+  advanced, default on)</dt><dd>With the cloth simulation (GROUND_METHOD 0 on a cloud without ground
+  points), the palms are found on the cloth's canopy heights, but their heights, and the canopy height
+  model written, are measured against a checked terrain: the cloth's ground points plus those of the
+  adaptive filter that agree with them. An adaptive ground point is kept when it lies at most 0.5 m +
+  0.8 × its distance above every cloth ground point within 10 m: terrain may rise that steeply, crowns
+  rise faster. On 144 unclassified generated plantations that no value was chosen on, the worst mean
+  height error of a scene fell from 14.7 m to 0.82 m (median 0.36 m to 0.16 m), with the same palms;
+  the chain takes about 1.5 times as long. The log says on how much of the area the cloth lay more than
+  1 m below the checked terrain. Off: the cloth's terrain alone, as in the paper.</dd><dt>Model (optional)</dt><dd>A trained
   multi-scale classifier (.json, from <i>Train a multi-scale point classifier</i>). Empty: no classification;
   every vegetation above the minimum height can become a tree.</dd><dt>Palm classes and ground classes
   of the classifier (PALM_CLASSES, GROUND_CLASSES; advanced, default "5" and "2")</dt><dd>Which class
@@ -737,8 +745,9 @@ palminventorytiles: >-
   how it grows with the palm height) is estimated once, on the tile with the most points, before the
   other tiles, and every tile uses it: the smoothing and the windows are then the same on both sides
   of every seam. The log gives the spacing. An estate whose blocks differ much in age is better run
-  block by block.</dd><dt>Ground (GROUND_METHOD, default 0 = cloth simulation)</dt><dd>As in
-  grove:palminventory, for the tiles without ground points.</dd><dt>Model (trained point classifier, optional)</dt><dd>As
+  block by block.</dd><dt>Ground (GROUND_METHOD, default 0 = cloth simulation), Check the cloth's
+  terrain for the heights (TERRAIN_CHECK; advanced, default on)</dt><dd>As in grove:palminventory, for
+  the tiles without ground points.</dd><dt>Model (trained point classifier, optional)</dt><dd>As
   in grove:palminventory; every worker reads it.</dd><dt>Palm classes and ground classes of the classifier
   (PALM_CLASSES, GROUND_CLASSES; advanced, default "5" and "2")</dt><dd>As in grove:palminventory.</dd><dt>Maximum
   crown radius (m, default 7), Number of rays (default 32), Top window radius (TOP_RADIUS; m, default 1.75),

@@ -193,6 +193,12 @@ def test_parameters_for_the_classification_issue(grove_processing):
     assert names["VOXEL_SIZE"].defaultValue() == 0.1
     assert names["SMOOTHING_SIZE"].defaultValue() == 0          # automatic: scaled to the crowns
     assert names["MODEL"].flags() & names["OUTPUT_CROWNS"].flags()  # both optional
+    from qgis.core import QgsProcessingParameterDefinition
+
+    for alg_id in ("grove:palminventory", "grove:palminventorytiles"):
+        check = QgsApplication.processingRegistry().algorithmById(alg_id).parameterDefinition("TERRAIN_CHECK")
+        assert check.defaultValue() is True, alg_id
+        assert check.flags() & QgsProcessingParameterDefinition.FlagAdvanced, alg_id
 
 
 def test_headless(plantation, tmp_path, qgis_process_json):

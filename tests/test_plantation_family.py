@@ -49,3 +49,55 @@ def test_the_smoothing_follows_the_crowns():
         s = res.trees.crown_scale.spacing
         assert res.trees.smoothing_window_used == pytest.approx(6 * 0.12 * s, rel=0.01)
     assert 4.0 < small.trees.crown_scale.spacing < 12.0
+
+
+def _unclassified(member, density, seed=300, **kw):
+    p = syn.plantation_member(member, seed, density=density, size=72.0)
+    scene = syn.make_plantation(p, seed=seed)
+    res = core.palm_inventory(scene.xyz - scene.origin, np.zeros(len(scene), np.uint8),
+                              core.PalmInventoryParams(**kw), origin=scene.origin)
+    t = scene.truth.trees
+    return res, core.match_trees(np.c_[t["x"], t["y"]], np.c_[res.trees.x, res.trees.y], 2.0,
+                                 np.asarray(t["height"], float), res.trees.height)
+
+
+@pytest.mark.parametrize("member", ["steep", "touching"])
+def test_the_terrain_check_corrects_the_heights_on_slopes_and_nothing_else(member):
+    """An unclassified cloud: the paper's cloth classifies the ground and the palms are found on
+    its canopy heights; the heights are measured against the cloth's terrain checked with the
+    adaptive filter.  On a 15-25 degree slope the cloth hangs metres below the ground (measured
+    on seed 300 at 30 points/m²: mean |dh| 8.02 m without the check, 0.56 m with it, 0.42 m with
+    the true ground classes: the rest is the downhill fronds, whose canopy height exceeds the
+    palm's); under interlocking crowns (where the adaptive filter alone can take low crowns
+    for ground) nothing changes (0.13 m both).  Positions and count never change."""
+    off, m_off = _unclassified(member, 30, terrain_check=False)
+    on, m_on = _unclassified(member, 30)
+    print(f"\n{member}: MA {m_on.mapping_accuracy:.3f}, |dh| {m_off.mean_abs_dh:.2f} m -> "
+          f"{m_on.mean_abs_dh:.2f} m, cloth >1 m low on {on.terrain_checked:.0%}")
+    assert on.ground_source == off.ground_source == "csf"
+    np.testing.assert_array_equal(on.trees.x, off.trees.x)
+    np.testing.assert_array_equal(on.trees.y, off.trees.y)
+    assert m_on.mapping_accuracy == m_off.mapping_accuracy >= 0.9
+    assert m_on.mean_abs_dh <= (0.6 if member == "steep" else 0.2)
+    assert np.isnan(off.terrain_checked)
+    if member == "steep":
+        assert m_off.mean_abs_dh > 3.0 and on.terrain_checked > 0.5
+        # the canopy height model returned is the checked one: the heights are its crown tops
+        assert float(np.nanmax(on.chm.chm)) < float(np.nanmax(off.chm.chm)) - 3.0
+    else:
+        assert on.terrain_checked < 0.05
+
+
+def test_checked_ground_keeps_terrain_and_drops_crowns():
+    """Hand-made: cloth ground at the origin; an adaptive point may rise 0.5 m + 0.8 per metre."""
+    from grove.core.trees.palms import checked_ground
+
+    xyz = np.array([[0.2, 0.2, 10.0],     # cloth ground
+                    [3.2, 0.2, 12.8],     # 3 m away, 2.8 m up: 0.5 + 0.8 * 3 = 2.9 -> kept
+                    [3.2, 0.2, 13.0],     # 3.0 m up -> dropped (a crown)
+                    [30.2, 0.2, 40.0],    # nothing of the cloth within 10 m -> kept
+                    [1.2, 0.2, 9.0]])     # below the cloth's point -> kept
+    cloth = np.array([True, False, False, False, False])
+    adaptive = np.array([False, True, True, True, True])
+    assert checked_ground(xyz, cloth, adaptive).tolist() == [True, True, False, True, True]
+    assert checked_ground(xyz, cloth, np.zeros(5, bool)).tolist() == cloth.tolist()

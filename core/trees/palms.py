@@ -6,7 +6,10 @@ progress bar:
 
 1. **Ground.**  Existing ground points (class 2) are used when the cloud
    has them; otherwise the ground is classified with the Cloth Simulation
-   Filter (:func:`grove.core.classify_ground`).  With a trained multi-scale
+   Filter (:func:`grove.core.classify_ground`); the palm heights are then
+   measured against the cloth's terrain *checked* with the adaptive filter
+   (``terrain_check``, below), because the cloth hangs metres below steep
+   slopes.  With a trained multi-scale
    classifier (``model``) every point is classified instead (the paper's
    CANUPO-style classification), small isolated ground clusters are
    removed, and the surface is built from the palm class only, so that
@@ -43,7 +46,8 @@ from ..progress import as_monitor
 from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model
 from .pouring import PALM_PARAMS, PouringParams, TreeDetection, detect_trees
 
-__all__ = ["PalmInventoryParams", "PalmInventoryResult", "palm_inventory", "palm_inventory_cloud"]
+__all__ = ["PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory",
+           "palm_inventory_cloud"]
 
 #: Cloth simulation for clouds without ground: 2 m cloth (scene "relief")
 #: and a 0.3 m class threshold.  On generated plantations 0.3 m gave a
@@ -52,6 +56,15 @@ __all__ = ["PalmInventoryParams", "PalmInventoryResult", "palm_inventory", "palm
 #: cover and shrub bases no longer lift the terrain under small trees.
 CSF_RESOLUTION = 2.0
 CSF_THRESHOLD = 0.3
+#: The terrain check of the heights (``PalmInventoryParams.terrain_check``): an adaptive
+#: ground point is kept when it lies at most CHECK_TOLERANCE + CHECK_SLOPE x d above every
+#: cloth ground point within CHECK_RADIUS (d its distance, over a grid of CHECK_CELL).
+#: Chosen on the tuning seeds (1-3) of unclassified family clouds: the steepest terrain
+#: kept is 39 degrees (the family's slopes reach 25), and crowns are at least 3.5 m high.
+CHECK_SLOPE = 0.8
+CHECK_TOLERANCE = 0.5
+CHECK_RADIUS = 10.0
+CHECK_CELL = 1.0
 #: GROUND_METHOD of grove:palminventory: 'csf' (the paper's cloth) or 'adaptive'
 GROUND_METHODS = ("csf", "adaptive")
 
@@ -99,8 +112,8 @@ class PalmInventoryParams:
     ground_method : {'csf', 'adaptive'}
         See :func:`ground_algorithm`.  Default ``'csf'``, the paper's cloth.
         On unclassified clouds of the plantation family neither is better
-        everywhere: the cloth puts the palm heights up to 15 m off on 15-25°
-        slopes (median |dh| 0.36 m against 0.15 m), the adaptive filter
+        everywhere: the cloth alone put the palm heights up to 15 m off on
+        15-25° slopes (``terrain_check`` corrects them), the adaptive filter
         took a closed canopy of interlocking crowns for ground in one of 144
         validation scenes (MA 0.47 against 0.94; docs/accuracy.md).
     dtm_method : str
@@ -109,6 +122,18 @@ class PalmInventoryParams:
         With a classifier: ground points more than ``ground_tolerance`` (m)
         above the lowest ground point of the surrounding 3 x 3 cells of
         ``ground_cell`` (m) are not used for the DTM (default 2 m, 1.5 m).
+    terrain_check : bool
+        When the cloth simulation classifies the ground (a cloud without
+        ground points, ``ground_method='csf'``): measure the palm heights,
+        and the canopy height model returned, against the cloth's ground
+        points plus the adaptive filter's ground points that agree with them
+        (:func:`checked_ground`).  The palms are still found on the cloth's
+        canopy height model, so their positions and count do not change.
+        Default True.  The cloth hangs below slopes of 15-25 degrees and put
+        the heights 1-14 m off (mean |dh| per scene; 27 of 36 tuning scenes
+        above 0.5 m); checked, the worst tuning scene is 0.49 m, the worst of
+        144 validation scenes 0.82 m (14.7 m unchecked), and the chain takes
+        about 1.5 times as long.
     """
 
     resolution: float = 0.25
@@ -123,6 +148,7 @@ class PalmInventoryParams:
     dtm_method: str = "tin"
     ground_cell: float = 2.0
     ground_tolerance: float = 1.5
+    terrain_check: bool = True
 
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
@@ -158,6 +184,10 @@ class PalmInventoryResult:
         Indices of the used points in the input (``None``: all points).
     notes : list of str
         Remarks for the user (e.g. a step that was skipped).
+    terrain_checked : float
+        With the terrain check: the share of the canopy height model's
+        cells where the checked terrain lies more than 1 m above the
+        cloth's (where the cloth hung below the ground); NaN without it.
     """
 
     trees: TreeDetection
@@ -168,6 +198,78 @@ class PalmInventoryResult:
     labels: np.ndarray
     kept: Optional[np.ndarray]
     notes: list = field(default_factory=list)
+    terrain_checked: float = math.nan
+
+
+def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
+                   slope: float = CHECK_SLOPE, tolerance: float = CHECK_TOLERANCE,
+                   radius: float = CHECK_RADIUS, cell: float = CHECK_CELL) -> np.ndarray:
+    """The cloth's ground points plus the adaptive filter's that agree with them.
+
+    The two filters fail in opposite ways.  The cloth (CSF) misses ground
+    but rarely takes anything else for it: on steep slopes it hangs below
+    the terrain and touches only the lowest ground.  The adaptive filter
+    follows slopes but, under a closed canopy, can take low crowns for
+    ground.  An adaptive ground point is kept when it lies at most
+    ``tolerance + slope * d`` above every cloth ground point within
+    ``radius`` (``d`` their distance): terrain may rise that steeply, a
+    crown rises faster.  The bound is a chamfer cone over a grid of
+    ``cell`` metres (each cloth cell's lowest point), so the work is a few
+    passes over that grid.
+
+    Parameters
+    ----------
+    xyz : ndarray of shape ``(N, 3)``
+        Coordinates (m).
+    cloth, adaptive : ndarray of bool, shape ``(N,)``
+        Ground points of the cloth simulation and of the adaptive filter.
+    slope : float
+        Steepest terrain (rise over run) between a kept point and the cloth's ground.
+    tolerance : float
+        Height (m) allowed on top.
+    radius : float
+        Cloth ground points farther than this (m) do not bound a point; a
+        point with none within it is kept.
+    cell : float
+        Grid of the bound (m).
+
+    Returns
+    -------
+    ndarray of bool, shape ``(N,)``
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> xyz = np.array([[0, 0, 0.0], [5, 0, 3.0], [5, 1, 8.0], [40, 0, 20.0]])
+    >>> cloth = np.array([True, False, False, False])
+    >>> checked_ground(xyz, cloth, np.array([False, True, True, True])).tolist()
+    [True, True, False, True]
+    """
+    xyz = np.asarray(xyz, dtype=np.float64)
+    cloth = np.asarray(cloth, dtype=bool)
+    extra = np.asarray(adaptive, dtype=bool) & ~cloth
+    if not extra.any() or not cloth.any():
+        return cloth | extra
+    x0, y0 = xyz[:, 0].min(), xyz[:, 1].min()
+    ix = np.floor((xyz[:, 0] - x0) / cell).astype(np.int64)
+    iy = np.floor((xyz[:, 1] - y0) / cell).astype(np.int64)
+    H, W = int(iy.max()) + 1, int(ix.max()) + 1
+    bound = np.full((H, W), np.inf)
+    np.minimum.at(bound, (iy[cloth], ix[cloth]), xyz[cloth, 2])
+    step, diag = slope * cell, slope * cell * math.sqrt(2.0)
+    for _ in range(max(1, int(round(radius / cell)))):
+        p = np.pad(bound, 1, constant_values=np.inf)
+        new = bound.copy()
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                if dy or dx:
+                    np.minimum(new, p[1 + dy:1 + dy + H, 1 + dx:1 + dx + W] + (diag if dy and dx else step),
+                               out=new)
+        bound = new
+    ok = xyz[extra, 2] <= bound[iy[extra], ix[extra]] + tolerance
+    out = cloth.copy()
+    out[np.flatnonzero(extra)[ok]] = True
+    return out
 
 
 def _high_ground(xyz, ground, cell, tolerance):
@@ -266,6 +368,8 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     ground_codes = np.asarray(params.ground_classes, dtype=np.uint8)
     palm_codes = np.asarray(params.palm_classes, dtype=np.uint8)
     dsm_classes = None
+    height_labels = None          # the terrain check's classes, when they differ from the cloth's
+    check = False
     if model is not None:
         step("Classification")
         sub = mon.sub(0.08, 0.55)
@@ -301,11 +405,24 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
         inc = ~excluded
         if not inc.any():
             raise InputError.of("all_noise")
-        gres = classify_ground(xyz[inc] if not inc.all() else xyz, algorithm,
-                               progress=mon.sub(0.08, 0.55), is_cancelled=is_cancelled, origin=origin)
+        check = params.terrain_check and isinstance(algorithm, CSF)
+        pts = xyz[inc] if not inc.all() else xyz
+        gres = classify_ground(pts, algorithm, progress=mon.sub(0.08, 0.48 if check else 0.55),
+                               is_cancelled=is_cancelled, origin=origin)
+        cloth = np.asarray(gres.ground, dtype=bool)
         labels = cls.copy()
-        labels[inc] = np.where(np.asarray(gres.ground, dtype=bool), ground_codes[0], OFF_GROUND)
+        labels[inc] = np.where(cloth, ground_codes[0], OFF_GROUND)
         ground_source = "csf" if isinstance(algorithm, CSF) else "adaptive"
+        if check:
+            step("Heights: terrain check")
+            ares = classify_ground(pts, AdaptiveGround(), progress=mon.sub(0.48, 0.55),
+                                   is_cancelled=is_cancelled, origin=origin)
+            checked = checked_ground(pts, cloth, np.asarray(ares.ground, dtype=bool))
+            del ares
+            if checked.sum() > cloth.sum():
+                height_labels = cls.copy()
+                height_labels[inc] = np.where(checked, ground_codes[0], OFF_GROUND)
+            del pts
     mon.step(0.55)
 
     # 3. canopy height model ------------------------------------------------------------
@@ -313,7 +430,14 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     chm_params = CanopyHeightParams(resolution=params.resolution, ground_classes=tuple(params.ground_classes),
                                     exclude_classes=tuple(params.exclude_classes),
                                     dsm_classes=dsm_classes, dtm_method=params.dtm_method)
-    chm = canopy_height_model(xyz, labels, chm_params, origin=origin, progress=mon.sub(0.55, 0.8))
+    two = height_labels is not None
+    chm = canopy_height_model(xyz, labels, chm_params, origin=origin,
+                              progress=mon.sub(0.55, 0.7 if two else 0.8))
+    checked_chm = None
+    if two:
+        checked_chm = canopy_height_model(xyz, height_labels, chm_params, origin=origin,
+                                          progress=mon.sub(0.7, 0.8))
+        del height_labels
     mon.step(0.8)
 
     # 4. trees ----------------------------------------------------------------------------
@@ -321,10 +445,31 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     # the DTM lets the positions ignore the slope (tops on CHM + DTM)
     trees = detect_trees(chm.chm, chm.grid, params.pouring, progress=mon.sub(0.8, 1.0),
                          dtm=chm.dtm)
+    share = math.nan
+    if check:
+        share = 0.0
+        if checked_chm is not None:
+            # found on the cloth's canopy heights, measured against the checked terrain
+            with np.errstate(invalid="ignore"):
+                lifted = checked_chm.dtm > chm.dtm + 1.0
+            share = float(np.count_nonzero(lifted)) / max(lifted.size, 1)
+            trees = _heights_on(trees, checked_chm.chm)
+            chm = checked_chm
     mon.report(1.0)
     return PalmInventoryResult(trees=trees, chm=chm, ground_source=ground_source,
                                n_input=n_input, n_used=len(xyz), labels=labels, kept=kept,
-                               notes=notes)
+                               notes=notes, terrain_checked=share)
+
+
+def _heights_on(trees: TreeDetection, chm: np.ndarray) -> TreeDetection:
+    """``trees`` with each height the highest cell of ``chm`` within its crown segment."""
+    from .pouring import _label_max
+
+    n = len(trees)
+    if n == 0:
+        return trees
+    h = _label_max(np.where(np.isfinite(chm), chm, -np.inf), trees.segments, n)
+    return replace(trees, height=np.where(np.isfinite(h), h, trees.height))
 
 
 def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmInventoryParams(),
