@@ -183,6 +183,61 @@ def test_ground_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     assert np.mean(diff <= 0.05) >= 0.9 and np.quantile(diff, 0.99) < 0.5
 
 
+def test_copc_inputs_give_the_laz_inputs_result(scenes, client, tmp_path):
+    """COPC files are read with laspy's spatial queries (only the octree nodes a box meets).
+
+    laspy cannot write COPC; tests/copcfactory.py writes the estate's four files as COPC
+    (octree of two levels below the root, each node one LAZ chunk, the hierarchy EVLR).
+    A box read from them holds exactly the file's points inside it, and the tiled ground
+    classification of the COPC estate equals that of the LAZ estate, point for point."""
+    import laspy
+    from copcfactory import write_copc
+    from grove.core import read_cloud
+    from grove.core.tiles import ground_tiles, read_box, read_catalog
+
+    folder = tmp_path / "copc"
+    folder.mkdir()
+    originals = {}
+    for name in sorted(os.listdir(scenes["ground"])):
+        las = laspy.read(os.path.join(scenes["ground"], name))
+        target = folder / name.replace(".laz", ".copc.laz")
+        write_copc(las, str(target))
+        originals[str(target)] = np.column_stack([las.x, las.y, las.z])
+        with laspy.CopcReader.open(str(target)) as reader:           # a valid COPC for laspy
+            assert reader.header.point_count == len(las.points)
+    cat = read_catalog(str(folder))
+    assert len(cat.files) == 4 and all(f.copc for f in cat.files)
+    f = max(cat.files, key=lambda c: c.point_count)
+    xyz = originals[f.path]
+    box = (f.mins[0] + 10.0, f.mins[1] + 20.0, f.mins[0] + 70.0, f.mins[1] + 55.0)
+    got = read_box([f], box).xyz(local=False)
+    inside = ((xyz[:, 0] >= box[0]) & (xyz[:, 0] <= box[2]) & (xyz[:, 1] >= box[1])
+              & (xyz[:, 1] <= box[3]))
+    assert 0 < len(got) == int(inside.sum()) < len(xyz)
+    assert np.array_equal(np.sort(point_keys(got)), np.sort(point_keys(xyz[inside])))
+
+    # one COPC file read whole and written: a plain LAZ (laspy refuses to write COPC records)
+    from grove.core import write_cloud
+
+    write_cloud(read_cloud(f.path), str(tmp_path / "plain.laz"))
+    back = laspy.read(str(tmp_path / "plain.laz"))
+    assert not [v for v in list(back.header.vlrs) + list(back.evlrs or []) if v.user_id == "copc"]
+    assert np.array_equal(np.sort(point_keys(np.column_stack([back.x, back.y, back.z]))),
+                          np.sort(point_keys(xyz)))
+
+    kw = dict(tile_size=120, buffer=30, client=client)
+    laz = ground_tiles(scenes["ground"], str(tmp_path / "laz_out"), **kw)
+    copc = ground_tiles(str(folder), str(tmp_path / "copc_out"), **kw)
+    assert copc.tiles == laz.tiles and copc.points == laz.points
+    assert copc.extra["ground"] == laz.extra["ground"]
+    for a, b in zip(sorted(laz.outputs["clouds"]), sorted(copc.outputs["clouds"])):
+        ta, tb = read_cloud(a), read_cloud(b)
+        ka, kb = point_keys(ta.xyz(local=False)), point_keys(tb.xyz(local=False))
+        oa, ob = np.argsort(ka), np.argsort(kb)
+        assert np.array_equal(ka[oa], kb[ob])
+        assert np.array_equal(ta.classification[oa], tb.classification[ob])
+
+
 def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     """The mosaic is the single run's map (prior over the whole area) but near CSF's seams."""
     from grove.core import occupancy

@@ -618,6 +618,26 @@ def _write_layers(cloud: PointCloud, fh, monitor) -> None:
 _WRITE_BLOCK = 150_000
 
 
+def _is_copc_record(vlr) -> bool:
+    return getattr(vlr, "user_id", "").rstrip("\0") == "copc"
+
+
+def _drop_copc(las) -> None:
+    """Remove the COPC info VLR and hierarchy EVLR (``user_id`` 'copc') from ``las``.
+
+    A cloud read from a COPC file keeps them in its header, but what Grove writes is a
+    plain LAS/LAZ (its points are not in the octree's order), and laspy refuses to
+    write them ("Writing COPC is not supported").
+    """
+    vlrs = las.header.vlrs
+    for vlr in [v for v in vlrs if _is_copc_record(v)]:
+        vlrs.remove(vlr)
+    if getattr(las, "evlrs", None):
+        keep = [v for v in las.evlrs if not _is_copc_record(v)]
+        if len(keep) != len(las.evlrs):
+            las.evlrs = type(las.evlrs)(keep) if not isinstance(las.evlrs, list) else keep
+
+
 def _write_las(las, fh, do_compress: bool, laz_backend=None, monitor=None) -> None:
     """``las.write(fh, do_compress, laz_backend)`` with a faster header update, cancellable.
 
@@ -631,6 +651,7 @@ def _write_las(las, fh, do_compress: bool, laz_backend=None, monitor=None) -> No
     single call); without the shim (another laspy) they go in one call.
     """
     laspy = _laspy()
+    _drop_copc(las)
     with laspy.LasWriter(fh, las.header, do_compress=do_compress, closefd=False,
                          laz_backend=laz_backend) as writer:
         first = []
