@@ -132,7 +132,8 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
             feedback.pushInfo(self.tr(
                 "The cloth lay more than 1 m below the checked terrain on {0:.0%} of the area (steep "
                 "slopes): the palm heights and the canopy height model are measured against the "
-                "checked terrain.").format(result.terrain_checked))
+                "checked terrain ({1} tops below the minimum height on it were dropped).").format(
+                result.terrain_checked, result.terrain_dropped))
         if len(det) == 0:
             self.warn(feedback, self.tr(
                 "No tree top reaches the minimum height of {0:g} m: the outputs are empty. "

@@ -350,13 +350,16 @@ palminventory: >-
   144 unclassified generated plantations.</dd><dt>Check the cloth's terrain for the heights (TERRAIN_CHECK;
   advanced, default on)</dt><dd>With the cloth simulation (GROUND_METHOD 0 on a cloud without ground
   points), the palms are found on the cloth's canopy heights, but their heights, and the canopy height
-  model written, are measured against a checked terrain: the cloth's ground points plus those of the
-  adaptive filter that agree with them. An adaptive ground point is kept when it lies at most 0.5 m +
-  0.8 × its distance above every cloth ground point within 10 m: terrain may rise that steeply, crowns
-  rise faster. On 144 unclassified generated plantations that no value was chosen on, the worst mean
-  height error of a scene fell from 14.7 m to 0.82 m (median 0.36 m to 0.16 m), with the same palms;
-  the chain takes about 1.5 times as long. The log says on how much of the area the cloth lay more than
-  1 m below the checked terrain. Off: the cloth's terrain alone, as in the paper.</dd><dt>Model (optional)</dt><dd>A trained
+  model written, are measured against the cloth's terrain raised where a checked terrain lies 0.3 m or
+  more above it (fully from 1 m). The checked terrain is the cloth's ground points plus those of the
+  adaptive filter that agree with them: an adaptive ground point is kept when it lies at most 0.5 m +
+  0.8 × its distance above the cloth's ground nearby (on a grid of 1 m cells, up to 10 m): terrain may
+  rise that steeply, crowns rise faster. A top whose height on the checked terrain is below the minimum
+  height is dropped (bare ground under a hanging cloth). On 144 unclassified generated plantations that
+  no value was chosen on, the worst mean height error of a scene fell from 14.7 m to 0.73 m (median
+  0.36 m to 0.18 m); the positions are the same, the mapping accuracy rose in 37 scenes and fell in
+  none; the chain takes about 1.3 times as long. The log says on how much of the area the cloth lay
+  more than 1 m below the checked terrain. Off: the cloth's terrain alone, as in the paper.</dd><dt>Model (optional)</dt><dd>A trained
   multi-scale classifier (.json, from <i>Train a multi-scale point classifier</i>). Empty: no classification;
   every vegetation above the minimum height can become a tree.</dd><dt>Palm classes and ground classes
   of the classifier (PALM_CLASSES, GROUND_CLASSES; advanced, default "5" and "2")</dt><dd>Which class

@@ -55,8 +55,11 @@ def octree_nodes(xyz, depth=2, seed=0):
     return keys, center, halfsize
 
 
-def write_copc(las, path, depth=2, seed=0):
-    """Write ``las`` (a LAS 1.4 ``laspy.LasData`` of point format 6-8 with a WKT CRS) as COPC."""
+def write_copc(las, path, depth=2, seed=0, extra_evlr=False):
+    """Write ``las`` (a LAS 1.4 ``laspy.LasData`` of point format 6-8 with a WKT CRS) as COPC.
+
+    ``extra_evlr`` adds a custom EVLR after the hierarchy (user "grove-test", record 7).
+    """
     import lazrs
 
     h = las.header
@@ -97,6 +100,12 @@ def write_copc(las, path, depth=2, seed=0):
                                    b"EPT hierarchy".ljust(32, b"\0")))
         hier_offset = fh.tell()
         fh.write(page)
+        n_evlrs = 1
+        if extra_evlr:
+            data = b"an extra EVLR"
+            fh.write(_EVLR_HEADER.pack(0, b"grove-test".ljust(16, b"\0"), 7, len(data),
+                                       b"test".ljust(32, b"\0")) + data)
+            n_evlrs = 2
         info = _COPC_INFO.pack(center[0], center[1], center[2], halfsize, halfsize / 64,
                                hier_offset, len(page), float(gps.min()), float(gps.max()),
                                *([0] * 11))
@@ -106,9 +115,9 @@ def write_copc(las, path, depth=2, seed=0):
             "<4sHH16sBB32s32sHHHIIBHI5I3d3d6dQQIQ15Q",
             b"LASF", 0, 0x10 | 0x01, b"\0" * 16, 1, 4, b"grove tests".ljust(32, b"\0"),
             b"grove copcfactory".ljust(32, b"\0"), 1, 2026, _HEADER_SIZE, offset_to_points,
-            2 if wkt else 1, h.point_format.id | 0x80, h.point_format.size, 0, 0, 0, 0, 0, 0,
+            3 if wkt else 2, h.point_format.id | 0x80, h.point_format.size, 0, 0, 0, 0, 0, 0,
             *h.scales, *h.offsets, maxs[0], mins[0], maxs[1], mins[1], maxs[2], mins[2],
-            0, evlr_start, 1, len(xyz), *[int(c) for c in counts])
+            0, evlr_start, n_evlrs, len(xyz), *[int(c) for c in counts])
         assert len(header) == _HEADER_SIZE, len(header)
         fh.seek(0)
         fh.write(header)

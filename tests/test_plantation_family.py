@@ -64,28 +64,36 @@ def _unclassified(member, density, seed=300, **kw):
 @pytest.mark.parametrize("member", ["steep", "touching"])
 def test_the_terrain_check_corrects_the_heights_on_slopes_and_nothing_else(member):
     """An unclassified cloud: the paper's cloth classifies the ground and the palms are found on
-    its canopy heights; the heights are measured against the cloth's terrain checked with the
-    adaptive filter.  On a 15-25 degree slope the cloth hangs metres below the ground (measured
-    on seed 300 at 30 points/m²: mean |dh| 8.02 m without the check, 0.56 m with it, 0.42 m with
-    the true ground classes: the rest is the downhill fronds, whose canopy height exceeds the
-    palm's); under interlocking crowns (where the adaptive filter alone can take low crowns
-    for ground) nothing changes (0.13 m both).  Positions and count never change."""
+    its canopy heights; the heights are measured against the cloth's terrain raised towards the
+    terrain checked with the adaptive filter.  On a 15-25 degree slope the cloth hangs metres
+    below the ground (measured on seed 300 at 30 points/m²: mean |dh| 8.02 m without the check,
+    0.57 m with it, 0.42 m with the true ground classes: the rest is the downhill fronds, whose
+    canopy height exceeds the palm's), and one top found on the hanging cloth's heights is
+    bare ground (checked height below 3.5 m): dropped, MA 0.985 -> 1.000.  Under interlocking
+    crowns (where the adaptive filter alone can take low crowns for ground) nothing changes
+    (0.13 m both).  The positions of the palms never change."""
     off, m_off = _unclassified(member, 30, terrain_check=False)
     on, m_on = _unclassified(member, 30)
-    print(f"\n{member}: MA {m_on.mapping_accuracy:.3f}, |dh| {m_off.mean_abs_dh:.2f} m -> "
-          f"{m_on.mean_abs_dh:.2f} m, cloth >1 m low on {on.terrain_checked:.0%}")
+    print(f"\n{member}: MA {m_off.mapping_accuracy:.3f} -> {m_on.mapping_accuracy:.3f}, |dh| "
+          f"{m_off.mean_abs_dh:.2f} m -> {m_on.mean_abs_dh:.2f} m, cloth >1 m low on "
+          f"{on.terrain_checked:.0%}, {on.terrain_dropped} dropped")
     assert on.ground_source == off.ground_source == "csf"
-    np.testing.assert_array_equal(on.trees.x, off.trees.x)
-    np.testing.assert_array_equal(on.trees.y, off.trees.y)
-    assert m_on.mapping_accuracy == m_off.mapping_accuracy >= 0.9
-    assert m_on.mean_abs_dh <= (0.6 if member == "steep" else 0.2)
+    before = {(round(x, 6), round(y, 6)) for x, y in zip(off.trees.x, off.trees.y)}
+    after = {(round(x, 6), round(y, 6)) for x, y in zip(on.trees.x, on.trees.y)}
+    assert after <= before and len(before) - len(after) == on.terrain_dropped
+    assert np.array_equal(on.trees.tree_id, np.arange(1, len(on.trees) + 1))
+    assert set(np.unique(on.trees.segments)) <= set(range(len(on.trees) + 1))
+    assert m_on.mapping_accuracy >= m_off.mapping_accuracy >= 0.9
     assert np.isnan(off.terrain_checked)
     if member == "steep":
-        assert m_off.mean_abs_dh > 3.0 and on.terrain_checked > 0.5
+        assert m_off.mean_abs_dh > 3.0 and m_on.mean_abs_dh <= 0.7
+        assert on.terrain_checked > 0.5 and on.terrain_dropped >= 1
+        assert on.trees.height.min() >= 3.5
         # the canopy height model returned is the checked one: the heights are its crown tops
         assert float(np.nanmax(on.chm.chm)) < float(np.nanmax(off.chm.chm)) - 3.0
     else:
-        assert on.terrain_checked < 0.05
+        assert on.terrain_checked < 0.05 and on.terrain_dropped == 0
+        assert m_on.mean_abs_dh <= 0.2
 
 
 def test_checked_ground_keeps_terrain_and_drops_crowns():

@@ -201,12 +201,13 @@ def test_copc_inputs_give_the_laz_inputs_result(scenes, client, tmp_path):
     for name in sorted(os.listdir(scenes["ground"])):
         las = laspy.read(os.path.join(scenes["ground"], name))
         target = folder / name.replace(".laz", ".copc.laz")
-        write_copc(las, str(target))
+        write_copc(las, str(target), extra_evlr=True)
         originals[str(target)] = np.column_stack([las.x, las.y, las.z])
         with laspy.CopcReader.open(str(target)) as reader:           # a valid COPC for laspy
             assert reader.header.point_count == len(las.points)
     cat = read_catalog(str(folder))
     assert len(cat.files) == 4 and all(f.copc for f in cat.files)
+    assert all(f.crs for f in cat.files) and cat.crs
     f = max(cat.files, key=lambda c: c.point_count)
     xyz = originals[f.path]
     box = (f.mins[0] + 10.0, f.mins[1] + 20.0, f.mins[0] + 70.0, f.mins[1] + 55.0)
@@ -216,14 +217,37 @@ def test_copc_inputs_give_the_laz_inputs_result(scenes, client, tmp_path):
     assert 0 < len(got) == int(inside.sum()) < len(xyz)
     assert np.array_equal(np.sort(point_keys(got)), np.sort(point_keys(xyz[inside])))
 
-    # one COPC file read whole and written: a plain LAZ (laspy refuses to write COPC records)
+    # one COPC file read whole and written: a plain LAZ (laspy refuses to write COPC records);
+    # the other EVLR and the CRS stay.  With output=*.laz and a large file the reader takes the
+    # partial read + layer copy path, which must not take a COPC file (MIN_WORK lowered here)
+    from grove.core import io as gio
     from grove.core import write_cloud
+    from grove.core._compiled import jit
 
-    write_cloud(read_cloud(f.path), str(tmp_path / "plain.laz"))
-    back = laspy.read(str(tmp_path / "plain.laz"))
-    assert not [v for v in list(back.header.vlrs) + list(back.evlrs or []) if v.user_id == "copc"]
-    assert np.array_equal(np.sort(point_keys(np.column_stack([back.x, back.y, back.z]))),
-                          np.sort(point_keys(xyz)))
+    def plain(cloud, name):
+        write_cloud(cloud, str(tmp_path / name))
+        back = laspy.read(str(tmp_path / name))
+        assert not [v for v in list(back.header.vlrs) + list(back.evlrs or []) if v.user_id == "copc"]
+        assert [v.user_id for v in back.evlrs] == ["grove-test"]
+        assert back.header.parse_crs() is not None
+        assert np.array_equal(np.sort(point_keys(np.column_stack([back.x, back.y, back.z]))),
+                              np.sort(point_keys(xyz)))
+
+    plain(read_cloud(f.path), "plain.laz")
+    old = jit.MIN_WORK
+    try:
+        jit.MIN_WORK = 1
+        assert gio.las._layered_input(f.path, "x.laz") is None
+        plain(read_cloud(f.path, output=str(tmp_path / "plain2.laz")), "plain2.laz")
+    finally:
+        jit.MIN_WORK = old
+    # the voxel filter streams a COPC file into a plain LAZ as well
+    from grove.core.classify import voxel_filter_file
+
+    voxel_filter_file(f.path, str(tmp_path / "thin.laz"), 0.01)
+    thin = laspy.read(str(tmp_path / "thin.laz"))
+    assert not [v for v in list(thin.header.vlrs) + list(thin.evlrs or []) if v.user_id == "copc"]
+    assert len(thin.points) == len(xyz)
 
     kw = dict(tile_size=120, buffer=30, client=client)
     laz = ground_tiles(scenes["ground"], str(tmp_path / "laz_out"), **kw)
@@ -441,7 +465,10 @@ def test_local_workers_keep_glibcs_malloc_thresholds(client):
     # took 1.7 times as long (every large temporary array mapped and faulted in anew)
     import dask
 
-    assert dask.config.get("distributed.nanny.pre-spawn-environ")["MALLOC_TRIM_THRESHOLD_"] == 65536
+    if not (dask.config.get("distributed.nanny.pre-spawn-environ", None) or {}).get("MALLOC_TRIM_THRESHOLD_"):
+        pytest.skip("this Dask does not set MALLOC_TRIM_THRESHOLD_ for its workers")
+    if "MALLOC_TRIM_THRESHOLD_" in os.environ:
+        pytest.skip("the tests' own environment sets MALLOC_TRIM_THRESHOLD_ (the workers inherit it)")
     seen = client.run(lambda: __import__("os").environ.get("MALLOC_TRIM_THRESHOLD_"))
     assert len(seen) == 2 and set(seen.values()) == {None}
     threads = client.run(lambda: __import__("os").environ.get("OPENBLAS_NUM_THREADS"))

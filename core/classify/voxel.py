@@ -552,7 +552,15 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
     n_kept = 0
     with atomic_output(out_path) as tmp:
         with open(tmp, "wb") as fh:
-            with laspy.LasWriter(fh, header=reader.header, closefd=False, **wkw) as writer:
+            header = reader.header
+            if any(getattr(v, "user_id", "").rstrip("\0") == "copc" for v in header.vlrs):
+                import copy
+
+                from ..io.las import drop_copc_records
+
+                header = copy.deepcopy(header)         # a thinned COPC is a plain LAS/LAZ
+                drop_copc_records(header)
+            with laspy.LasWriter(fh, header=header, closefd=False, **wkw) as writer:
                 for start, pts, xyz in reader.chunks(mon.sub(0.75, 1.0)):
                     if keep is None:
                         idx = _chosen_in_chunk(xyz, state, s, reader.origin, kmin, kmax, tol)
@@ -561,8 +569,10 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
                     if len(idx):
                         writer.write_points(pts[idx])
                         n_kept += len(idx)
-                if reader.evlrs and reader.header.version.minor >= 4:
-                    writer.write_evlrs(vlr_list(reader.evlrs))
+                evlrs = [v for v in (reader.evlrs or [])
+                         if getattr(v, "user_id", "").rstrip("\0") != "copc"]
+                if evlrs and reader.header.version.minor >= 4:
+                    writer.write_evlrs(vlr_list(evlrs))
         mon.check()
     mon.report(1.0)
     return VoxelFileResult(n_input=reader.n, n_kept=n_kept, n_stripes=n_stripes, path=out_path)

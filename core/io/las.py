@@ -629,13 +629,17 @@ def _drop_copc(las) -> None:
     plain LAS/LAZ (its points are not in the octree's order), and laspy refuses to
     write them ("Writing COPC is not supported").
     """
-    vlrs = las.header.vlrs
-    for vlr in [v for v in vlrs if _is_copc_record(v)]:
-        vlrs.remove(vlr)
+    drop_copc_records(las.header)
     if getattr(las, "evlrs", None):
         keep = [v for v in las.evlrs if not _is_copc_record(v)]
         if len(keep) != len(las.evlrs):
-            las.evlrs = type(las.evlrs)(keep) if not isinstance(las.evlrs, list) else keep
+            las.evlrs = shim.vlr_list(keep)
+
+
+def drop_copc_records(header) -> None:
+    """Remove the COPC info VLR (and a hierarchy VLR) from a ``laspy.LasHeader``, in place."""
+    if any(_is_copc_record(v) for v in header.vlrs):
+        header.vlrs = shim.vlr_list([v for v in header.vlrs if not _is_copc_record(v)])
 
 
 def _write_las(las, fh, do_compress: bool, laz_backend=None, monitor=None) -> None:

@@ -308,7 +308,9 @@ class PalmJob(_Job):
                   local_id=det.tree_id[idx])
         scale = det.crown_scale
         summary.update(trees=int(idx.size), ground_source=result.ground_source,
-                       notes=list(result.notes),
+                       notes=list(result.notes), terrain_dropped=int(result.terrain_dropped),
+                       terrain_checked=(None if np.isnan(result.terrain_checked)
+                                        else float(result.terrain_checked)),
                        crown_scale=asdict(scale) if scale is not None and scale.valid else None)
         if self.chm:
             g = result.chm.grid

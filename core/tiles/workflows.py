@@ -43,7 +43,9 @@ DEFAULT_BUFFER = 30.0
 #: the memory one tile may need when TILE_SIZE is automatic (bytes)
 TILE_BUDGET = 2 * 1024 ** 3
 #: bytes of working memory per point of a buffered tile, and per raster cell / cloth particle
-_PER_POINT = {"ground": 160, "orchard": 150, "palm": 180}
+#: (palm: 200 since the terrain check; a 10.4M-point tile of an unclassified estate peaked at
+#: 2.28 GiB per worker, benchmarks/tiles_scale.py, where 180 estimated 2.07)
+_PER_POINT = {"ground": 160, "orchard": 150, "palm": 200}
 _PER_CELL = {"ground": 0, "orchard": 28, "palm": 90}
 _PER_PARTICLE = 448
 _FIXED = 256 * 1024 ** 2
@@ -548,6 +550,17 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                   catalog.crs, first=first)
     result.extra["trees"] = result.total("trees")
     result.extra["crown_scale"] = params.pouring.crown_scale
+    checked = [(v.get("terrain_checked"), v.get("read", 0)) for v in result.summaries.values()
+               if v.get("terrain_checked") is not None]
+    if checked:
+        share = sum(c * n for c, n in checked) / max(sum(n for _, n in checked), 1)
+        result.extra["terrain_checked"] = share
+        result.extra["terrain_dropped"] = result.total("terrain_dropped")
+        if log is not None and share > 0.01:
+            log(f"The cloth lay more than 1 m below the checked terrain on {share:.0%} of the tiles' "
+                "area (steep slopes): the palm heights and the canopy height mosaic are measured "
+                f"against the checked terrain ({result.extra['terrain_dropped']} tops below the "
+                "minimum height on it were dropped).")
     result.extra["ground_sources"] = sorted({s.get("ground_source") for s in result.summaries.values()
                                              if s.get("ground_source")})
     return result

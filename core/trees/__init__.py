@@ -16,6 +16,7 @@ from .chm import (
     interpolate_ground,
     rasterize_max,
     remove_spikes,
+    terrain_on,
 )
 from .lattice import Lattice, planting_lattice
 from .matching import (
@@ -27,7 +28,13 @@ from .matching import (
     greedy_match,
     match_trees,
 )
-from .palms import PalmInventoryParams, PalmInventoryResult, palm_inventory, palm_inventory_cloud
+from .palms import (
+    PalmInventoryParams,
+    PalmInventoryResult,
+    checked_ground,
+    palm_inventory,
+    palm_inventory_cloud,
+)
 from .pouring import (
     PALM_PARAMS,
     PouringParams,
@@ -42,11 +49,11 @@ from .pouring import (
 
 __all__ = [
     "CanopyHeightModel", "CanopyHeightParams", "canopy_height_cloud", "canopy_height_model", "fill_gaps",
-    "interpolate_ground", "rasterize_max", "remove_spikes",
+    "interpolate_ground", "rasterize_max", "remove_spikes", "terrain_on",
     "STATUS_COLOURS", "STATUS_COMMISSION", "STATUS_DETECTED", "STATUS_OMISSION", "MatchResult",
     "greedy_match", "match_trees",
     "Lattice", "planting_lattice",
-    "PalmInventoryParams", "PalmInventoryResult", "palm_inventory", "palm_inventory_cloud",
+    "PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory", "palm_inventory_cloud",
     "PALM_PARAMS", "PouringParams", "TreeDetection", "correct_rays", "detect_trees", "detect_trees_raster", "pour",
     "smooth_chm", "smoothing_sigma",
 ]

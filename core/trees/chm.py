@@ -58,6 +58,7 @@ __all__ = [
     "CanopyHeightParams",
     "CanopyHeightModel",
     "canopy_height_model",
+    "terrain_on",
     "rasterize_max",
     "interpolate_ground",
     "fill_gaps",
@@ -607,24 +608,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.step(0.08)
 
     # -- DTM on the footprint ---------------------------------------------------------
-    # Local coordinates relative to the grid's north-west corner (precision).
-    gx = xyz[ground, 0] + (ox - grid.xmin)
-    gy = xyz[ground, 1] + (oy - grid.ymax)
-    gz = xyz[ground, 2] + oz
-    gx, gy, gz = _thin_ground(gx, gy, gz, max(params.ground_thinning, res), anchor=(grid.xmin, grid.ymax))
-    cells = np.flatnonzero(footprint.ravel())
-    rows, cols = np.divmod(cells, grid.width)
-    qx = (cols + 0.5) * res
-    qy = -(rows + 0.5) * res
-    del rows, cols
-    dtm_vals = interpolate_ground(gx, gy, gz, qx, qy, params.dtm_method,
-                                  params.idw_neighbours, params.idw_power,
-                                  mon.sub(0.08, 0.7))
-    del qx, qy, gx, gy, gz
-    dtm = np.full(grid.width * grid.height, np.nan, dtype=np.float32)
-    dtm[cells] = dtm_vals
-    dtm = dtm.reshape(shape)
-    del dtm_vals, cells
+    dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
 
     # -- DSM ------------------------------------------------------------------------------
     sx = xyz[surface, 0] + ox
@@ -666,6 +650,63 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm.astype(np.float32, copy=False),
                              footprint=footprint, n_ground=n_ground, n_surface=n_surface,
                              n_filled=n_filled)
+
+
+def _dtm_on(xyz, ground, grid, footprint, origin, params, mon):
+    """The DTM (float32, NaN off the footprint) of the points ``ground`` on ``grid``."""
+    ox, oy, oz = origin
+    res = float(grid.cell)
+    # Local coordinates relative to the grid's north-west corner (precision).
+    gx = xyz[ground, 0] + (ox - grid.xmin)
+    gy = xyz[ground, 1] + (oy - grid.ymax)
+    gz = xyz[ground, 2] + oz
+    gx, gy, gz = _thin_ground(gx, gy, gz, max(params.ground_thinning, res), anchor=(grid.xmin, grid.ymax))
+    cells = np.flatnonzero(footprint.ravel())
+    rows, cols = np.divmod(cells, grid.width)
+    qx = (cols + 0.5) * res
+    qy = -(rows + 0.5) * res
+    del rows, cols
+    dtm_vals = interpolate_ground(gx, gy, gz, qx, qy, params.dtm_method,
+                                  params.idw_neighbours, params.idw_power, mon)
+    del qx, qy, gx, gy, gz
+    dtm = np.full(grid.width * grid.height, np.nan, dtype=np.float32)
+    dtm[cells] = dtm_vals
+    return dtm.reshape(grid.shape)
+
+
+def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
+               params: CanopyHeightParams = CanopyHeightParams(), origin=(0.0, 0.0, 0.0),
+               progress=None, is_cancelled=None) -> np.ndarray:
+    """The DTM of other ground points on the grid and footprint of ``model``.
+
+    The DSM and the footprint do not depend on which points are ground, so a second
+    terrain for the same cloud needs only this step of :func:`canopy_height_model`.
+
+    Parameters
+    ----------
+    model : CanopyHeightModel
+        The model of the same ``xyz`` (its grid and footprint are used).
+    xyz : ndarray of shape ``(N, 3)``
+        Coordinates relative to ``origin``.
+    ground : ndarray of bool, shape ``(N,)``
+        The ground points (at least one).
+    params : CanopyHeightParams
+        The model's parameters (ground thinning, DTM method).
+    origin : sequence of 3 floats
+
+    Returns
+    -------
+    ndarray of shape ``model.grid.shape``, float32
+        NaN off the footprint.
+    """
+    ground = np.asarray(ground, dtype=bool)
+    if not ground.any():
+        raise InputError("No ground point was given for the terrain.")
+    mon = as_monitor(progress, is_cancelled)
+    out = _dtm_on(np.asarray(xyz, dtype=np.float64), ground, model.grid, model.footprint,
+                  tuple(float(v) for v in origin), params, mon)
+    mon.report(1.0)
+    return out
 
 
 def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHeightParams(),

@@ -43,7 +43,7 @@ from ..ground.classify import classify_ground
 from ..ground.csf import CSF
 from ..io.las import PointCloud
 from ..progress import as_monitor
-from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model
+from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model, terrain_on
 from .pouring import PALM_PARAMS, PouringParams, TreeDetection, detect_trees
 
 __all__ = ["PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory",
@@ -57,14 +57,18 @@ __all__ = ["PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm
 CSF_RESOLUTION = 2.0
 CSF_THRESHOLD = 0.3
 #: The terrain check of the heights (``PalmInventoryParams.terrain_check``): an adaptive
-#: ground point is kept when it lies at most CHECK_TOLERANCE + CHECK_SLOPE x d above every
-#: cloth ground point within CHECK_RADIUS (d its distance, over a grid of CHECK_CELL).
-#: Chosen on the tuning seeds (1-3) of unclassified family clouds: the steepest terrain
-#: kept is 39 degrees (the family's slopes reach 25), and crowns are at least 3.5 m high.
+#: ground point is kept when it lies at most CHECK_TOLERANCE + CHECK_SLOPE x d above the
+#: cloth's ground nearby (:func:`checked_ground`, on a grid of CHECK_CELL, up to
+#: CHECK_RADIUS); the heights' terrain is the cloth's, raised to the checked one where that
+#: lies CHECK_RAMP[0] m above it or more (fully from CHECK_RAMP[1] m).  Chosen on the
+#: tuning seeds (1-3) of unclassified family clouds: the steepest terrain kept is 39
+#: degrees (the family's slopes reach 25), and crowns are at least 3.5 m high; below 0.3 m
+#: the adaptive filter's ground cover would lift the terrain of flat plantations.
 CHECK_SLOPE = 0.8
 CHECK_TOLERANCE = 0.5
 CHECK_RADIUS = 10.0
 CHECK_CELL = 1.0
+CHECK_RAMP = (0.3, 1.0)
 #: GROUND_METHOD of grove:palminventory: 'csf' (the paper's cloth) or 'adaptive'
 GROUND_METHODS = ("csf", "adaptive")
 
@@ -125,15 +129,18 @@ class PalmInventoryParams:
     terrain_check : bool
         When the cloth simulation classifies the ground (a cloud without
         ground points, ``ground_method='csf'``): measure the palm heights,
-        and the canopy height model returned, against the cloth's ground
-        points plus the adaptive filter's ground points that agree with them
-        (:func:`checked_ground`).  The palms are still found on the cloth's
-        canopy height model, so their positions and count do not change.
-        Default True.  The cloth hangs below slopes of 15-25 degrees and put
-        the heights 1-14 m off (mean |dh| per scene; 27 of 36 tuning scenes
-        above 0.5 m); checked, the worst tuning scene is 0.49 m, the worst of
-        144 validation scenes 0.82 m (14.7 m unchecked), and the chain takes
-        about 1.5 times as long.
+        and the canopy height model returned, against the cloth's terrain
+        raised where the checked terrain (the cloth's ground points plus the
+        adaptive filter's that agree with them, :func:`checked_ground`) lies
+        0.3 m or more above it.  The palms are still found on the cloth's
+        canopy height model, so their positions do not change; a top whose
+        checked height is below the minimum height is dropped (bare ground
+        under a hanging cloth).  Default True.  The cloth hangs below slopes
+        of 15-25 degrees and put the heights 1-14 m off (mean |dh| per scene;
+        28 of 60 tuning scenes above 0.5 m); checked, the worst tuning scene
+        is 0.50 m, the worst of 144 validation scenes 0.73 m (14.7 m
+        unchecked), the mapping accuracy rose in 37 of them and fell in none,
+        and the chain takes about 1.3 times as long.
     """
 
     resolution: float = 0.25
@@ -186,8 +193,14 @@ class PalmInventoryResult:
         Remarks for the user (e.g. a step that was skipped).
     terrain_checked : float
         With the terrain check: the share of the canopy height model's
-        cells where the checked terrain lies more than 1 m above the
+        footprint where the checked terrain lies more than 1 m above the
         cloth's (where the cloth hung below the ground); NaN without it.
+    terrain_dropped : int
+        Tops found on the cloth's canopy heights whose checked height is
+        below the minimum height (dropped).
+
+    ``labels`` and the trees' ``smoothed`` / ``top_smoothed`` are the
+    cloth's, on which the palms were found.
     """
 
     trees: TreeDetection
@@ -199,6 +212,7 @@ class PalmInventoryResult:
     kept: Optional[np.ndarray]
     notes: list = field(default_factory=list)
     terrain_checked: float = math.nan
+    terrain_dropped: int = 0
 
 
 def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
@@ -211,11 +225,14 @@ def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
     the terrain and touches only the lowest ground.  The adaptive filter
     follows slopes but, under a closed canopy, can take low crowns for
     ground.  An adaptive ground point is kept when it lies at most
-    ``tolerance + slope * d`` above every cloth ground point within
-    ``radius`` (``d`` their distance): terrain may rise that steeply, a
-    crown rises faster.  The bound is a chamfer cone over a grid of
-    ``cell`` metres (each cloth cell's lowest point), so the work is a few
-    passes over that grid.
+    ``tolerance + slope * d`` above the cloth's ground nearby: terrain may
+    rise that steeply, a crown rises faster.  The bound is computed on a
+    grid of ``cell`` metres: each cell's lowest cloth ground point, and
+    ``d`` the chamfer distance between cell centres (steps to the 8
+    neighbours, ``cell`` or ``sqrt(2) cell`` long) over at most
+    ``radius / cell`` steps; so ``d`` is exact to about a cell, and a point
+    with no cloth ground point within that many steps is kept.  The work is
+    a few passes over the grid.
 
     Parameters
     ----------
@@ -228,8 +245,8 @@ def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
     tolerance : float
         Height (m) allowed on top.
     radius : float
-        Cloth ground points farther than this (m) do not bound a point; a
-        point with none within it is kept.
+        Cloth ground points more than this (m, in cell steps) away do not
+        bound a point; a point with none within it is kept.
     cell : float
         Grid of the bound (m).
 
@@ -254,8 +271,14 @@ def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
     ix = np.floor((xyz[:, 0] - x0) / cell).astype(np.int64)
     iy = np.floor((xyz[:, 1] - y0) / cell).astype(np.int64)
     H, W = int(iy.max()) + 1, int(ix.max()) + 1
-    bound = np.full((H, W), np.inf)
-    np.minimum.at(bound, (iy[cloth], ix[cloth]), xyz[cloth, 2])
+    bound = np.full(H * W, np.inf)
+    key = iy[cloth] * W + ix[cloth]
+    z = xyz[cloth, 2]
+    order = np.lexsort((z, key))                   # per cell, its lowest cloth point first
+    ks = key[order]
+    first = np.r_[True, ks[1:] != ks[:-1]]
+    bound[ks[first]] = z[order[first]]
+    bound = bound.reshape(H, W)
     step, diag = slope * cell, slope * cell * math.sqrt(2.0)
     for _ in range(max(1, int(round(radius / cell)))):
         p = np.pad(bound, 1, constant_values=np.inf)
@@ -368,7 +391,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     ground_codes = np.asarray(params.ground_classes, dtype=np.uint8)
     palm_codes = np.asarray(params.palm_classes, dtype=np.uint8)
     dsm_classes = None
-    height_labels = None          # the terrain check's classes, when they differ from the cloth's
+    height_ground = None          # the terrain check's ground, when it differs from the cloth's
     check = False
     if model is not None:
         step("Classification")
@@ -420,9 +443,9 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
             checked = checked_ground(pts, cloth, np.asarray(ares.ground, dtype=bool))
             del ares
             if checked.sum() > cloth.sum():
-                height_labels = cls.copy()
-                height_labels[inc] = np.where(checked, ground_codes[0], OFF_GROUND)
-            del pts
+                height_ground = np.zeros(len(xyz), dtype=bool)
+                height_ground[inc] = checked
+            del pts, checked
     mon.step(0.55)
 
     # 3. canopy height model ------------------------------------------------------------
@@ -430,14 +453,14 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     chm_params = CanopyHeightParams(resolution=params.resolution, ground_classes=tuple(params.ground_classes),
                                     exclude_classes=tuple(params.exclude_classes),
                                     dsm_classes=dsm_classes, dtm_method=params.dtm_method)
-    two = height_labels is not None
+    two = height_ground is not None
     chm = canopy_height_model(xyz, labels, chm_params, origin=origin,
                               progress=mon.sub(0.55, 0.7 if two else 0.8))
     checked_chm = None
     if two:
-        checked_chm = canopy_height_model(xyz, height_labels, chm_params, origin=origin,
-                                          progress=mon.sub(0.7, 0.8))
-        del height_labels
+        checked_chm = _checked_model(chm, terrain_on(chm, xyz, height_ground, chm_params, origin,
+                                                     progress=mon.sub(0.7, 0.8)))
+        del height_ground
     mon.step(0.8)
 
     # 4. trees ----------------------------------------------------------------------------
@@ -445,31 +468,67 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     # the DTM lets the positions ignore the slope (tops on CHM + DTM)
     trees = detect_trees(chm.chm, chm.grid, params.pouring, progress=mon.sub(0.8, 1.0),
                          dtm=chm.dtm)
-    share = math.nan
+    share, dropped = math.nan, 0
     if check:
         share = 0.0
         if checked_chm is not None:
             # found on the cloth's canopy heights, measured against the checked terrain
             with np.errstate(invalid="ignore"):
                 lifted = checked_chm.dtm > chm.dtm + 1.0
-            share = float(np.count_nonzero(lifted)) / max(lifted.size, 1)
+            share = float(np.count_nonzero(lifted)) / max(int(np.count_nonzero(chm.footprint)), 1)
+            n = len(trees)
             trees = _heights_on(trees, checked_chm.chm)
+            trees = _drop_trees(trees, trees.height >= params.pouring.min_height)
+            dropped = n - len(trees)
             chm = checked_chm
     mon.report(1.0)
     return PalmInventoryResult(trees=trees, chm=chm, ground_source=ground_source,
                                n_input=n_input, n_used=len(xyz), labels=labels, kept=kept,
-                               notes=notes, terrain_checked=share)
+                               notes=notes, terrain_checked=share, terrain_dropped=dropped)
+
+
+def _checked_model(chm: CanopyHeightModel, checked_dtm: np.ndarray) -> CanopyHeightModel:
+    """``chm`` on the cloth's terrain raised towards ``checked_dtm`` (:data:`CHECK_RAMP`)."""
+    lo, hi = CHECK_RAMP
+    with np.errstate(invalid="ignore"):
+        diff = checked_dtm.astype(np.float64) - chm.dtm
+        dtm = chm.dtm + diff * np.clip((diff - lo) / (hi - lo), 0.0, 1.0)
+        heights = chm.dsm - dtm
+    np.maximum(heights, 0, out=heights, where=chm.footprint)
+    heights[~chm.footprint] = np.nan
+    return replace(chm, dtm=dtm.astype(np.float32), chm=heights.astype(np.float32))
 
 
 def _heights_on(trees: TreeDetection, chm: np.ndarray) -> TreeDetection:
-    """``trees`` with each height the highest cell of ``chm`` within its crown segment."""
+    """``trees`` with each height the highest cell of ``chm`` within its crown segment
+    (the cell under the top where the segment has none)."""
     from .pouring import _label_max
 
     n = len(trees)
     if n == 0:
         return trees
     h = _label_max(np.where(np.isfinite(chm), chm, -np.inf), trees.segments, n)
+    g = trees.grid
+    col = np.clip(np.floor((trees.x - g.xmin) / g.cell).astype(np.int64), 0, g.width - 1)
+    row = np.clip(np.floor((g.ymax - trees.y) / g.cell).astype(np.int64), 0, g.height - 1)
+    at_top = chm[row, col].astype(np.float64)
+    h = np.where(np.isfinite(h), h, at_top)
     return replace(trees, height=np.where(np.isfinite(h), h, trees.height))
+
+
+def _drop_trees(trees: TreeDetection, keep: np.ndarray) -> TreeDetection:
+    """The trees ``keep`` (bool, shape ``(n,)``), renumbered 1..m in their order."""
+    keep = np.asarray(keep, dtype=bool)
+    if keep.all():
+        return trees
+    lut = np.zeros(len(trees) + 1, dtype=np.int32)
+    lut[1:][keep] = np.arange(1, int(keep.sum()) + 1, dtype=np.int32)
+    return replace(trees, tree_id=np.arange(1, int(keep.sum()) + 1, dtype=np.int32),
+                   x=trees.x[keep], y=trees.y[keep], height=trees.height[keep],
+                   top_smoothed=trees.top_smoothed[keep], crown_area=trees.crown_area[keep],
+                   crown_diameter=trees.crown_diameter[keep], crowns=trees.crowns[keep],
+                   radii=trees.radii[keep], corrected=trees.corrected[keep],
+                   segments=lut[trees.segments])
 
 
 def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmInventoryParams(),

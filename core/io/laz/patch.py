@@ -95,6 +95,10 @@ def layered_source(path: str) -> Tuple[Optional[LayeredSource], str]:
                     break
                 user = block[pos + 2:pos + 18].split(b"\0", 1)[0]
                 rid, rlen = struct.unpack_from("<HH", block, pos + 18)
+                if user == b"copc":
+                    # a COPC file: its layers could be copied, but its header's COPC records
+                    # cannot be written by laspy, and the copy would not be a valid COPC
+                    return None, "a COPC file"
                 if user == b"laszip encoded" and rid == 22204:
                     record = bytes(block[pos + 54:pos + 54 + rlen])
                 pos += 54 + rlen
