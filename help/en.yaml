@@ -353,7 +353,7 @@ palminventory: >-
   model written, are measured against the cloth's terrain raised where a checked terrain lies 0.3 m or
   more above it (fully from 1 m). The checked terrain is the cloth's ground points plus those of the
   adaptive filter that agree with them: an adaptive ground point is kept when it lies at most 0.5 m +
-  0.8 × its distance above the cloth's ground nearby (on a grid of 1 m cells, up to 10 m): terrain may
+  0.8 × its distance above the cloth's ground nearby (on a grid of 1 m cells, up to 10 cells): terrain may
   rise that steeply, crowns rise faster. A top whose height on the checked terrain is below the minimum
   height is dropped (bare ground under a hanging cloth). On 144 unclassified generated plantations that
   no value was chosen on, the worst mean height error of a scene fell from 14.7 m to 0.73 m (median

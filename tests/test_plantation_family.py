@@ -70,8 +70,8 @@ def test_the_terrain_check_corrects_the_heights_on_slopes_and_nothing_else(membe
     0.57 m with it, 0.42 m with the true ground classes: the rest is the downhill fronds, whose
     canopy height exceeds the palm's), and one top found on the hanging cloth's heights is
     bare ground (checked height below 3.5 m): dropped, MA 0.985 -> 1.000.  Under interlocking
-    crowns (where the adaptive filter alone can take low crowns for ground) nothing changes
-    (0.13 m both).  The positions of the palms never change."""
+    crowns (where the adaptive filter alone can take low crowns for ground) little changes
+    (0.13 m -> 0.11 m).  The positions of the palms never change."""
     off, m_off = _unclassified(member, 30, terrain_check=False)
     on, m_on = _unclassified(member, 30)
     print(f"\n{member}: MA {m_off.mapping_accuracy:.3f} -> {m_on.mapping_accuracy:.3f}, |dh| "
@@ -109,3 +109,33 @@ def test_checked_ground_keeps_terrain_and_drops_crowns():
     adaptive = np.array([False, True, True, True, True])
     assert checked_ground(xyz, cloth, adaptive).tolist() == [True, True, False, True, True]
     assert checked_ground(xyz, cloth, np.zeros(5, bool)).tolist() == cloth.tolist()
+
+
+def test_terrain_on_is_the_models_own_dtm_step_and_the_ramp_raises_by_hand():
+    """``terrain_on`` with the model's own ground points gives back its DTM exactly; the
+    heights' terrain is raised by diff * w, w from 0 at 0.3 m to 1 at 1 m (hand values)."""
+    from grove.core.trees import CanopyHeightParams, canopy_height_model, terrain_on
+    from grove.core.trees.palms import _checked_model
+
+    rng = np.random.default_rng(5)
+    xy = rng.uniform(0, 30, (6000, 2))
+    ground = rng.random(6000) < 0.5
+    z = np.where(ground, 0.02 * xy[:, 0], 0.02 * xy[:, 0] + rng.uniform(2, 9, 6000))
+    xyz = np.column_stack([xy, z])
+    params = CanopyHeightParams(resolution=0.5)
+    m = canopy_height_model(xyz, np.where(ground, 2, 1), params)
+    again = terrain_on(m, xyz, ground, params)
+    assert np.array_equal(np.isnan(again), np.isnan(m.dtm))
+    assert np.array_equal(again[m.footprint], m.dtm[m.footprint])
+
+    cloth = m.dtm.copy()
+    cells = np.argwhere(m.footprint)[:5]
+    checked = cloth.copy()
+    for (r, c), d in zip(cells, (0.2, 0.3, 0.65, 1.0, 2.0)):
+        checked[r, c] = cloth[r, c] + d
+    out = _checked_model(m, checked)
+    raised = [float(out.dtm[r, c] - cloth[r, c]) for r, c in cells]
+    assert raised == pytest.approx([0.0, 0.0, 0.65 * 0.5, 1.0, 2.0], abs=1e-5)
+    r, c = cells[4]
+    assert out.chm[r, c] == pytest.approx(max(m.dsm[r, c] - cloth[r, c] - 2.0, 0.0), abs=1e-5)
+    assert np.all(np.isnan(out.chm[~m.footprint])) and np.nanmin(out.chm) >= 0

@@ -308,7 +308,9 @@ class PalmJob(_Job):
                   local_id=det.tree_id[idx])
         scale = det.crown_scale
         summary.update(trees=int(idx.size), ground_source=result.ground_source,
-                       notes=list(result.notes), terrain_dropped=int(result.terrain_dropped),
+                       notes=list(result.notes),
+                       terrain_dropped=int(np.count_nonzero(_core_mask(
+                           result.dropped_xy[:, 0], result.dropped_xy[:, 1], self.core_crs))),
                        terrain_checked=(None if np.isnan(result.terrain_checked)
                                         else float(result.terrain_checked)),
                        crown_scale=asdict(scale) if scale is not None and scale.valid else None)

@@ -556,7 +556,7 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
         share = sum(c * n for c, n in checked) / max(sum(n for _, n in checked), 1)
         result.extra["terrain_checked"] = share
         result.extra["terrain_dropped"] = result.total("terrain_dropped")
-        if log is not None and share > 0.01:
+        if log is not None and (share > 0.01 or result.extra["terrain_dropped"]):
             log(f"The cloth lay more than 1 m below the checked terrain on {share:.0%} of the tiles' "
                 "area (steep slopes): the palm heights and the canopy height mosaic are measured "
                 f"against the checked terrain ({result.extra['terrain_dropped']} tops below the "

@@ -689,7 +689,9 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
     xyz : ndarray of shape ``(N, 3)``
         Coordinates relative to ``origin``.
     ground : ndarray of bool, shape ``(N,)``
-        The ground points (at least one).
+        The ground points (at least one; points with a non-finite coordinate are left
+        out).  Which classes count as ground, and which are excluded, is the caller's
+        choice: nothing else is filtered.
     params : CanopyHeightParams
         The model's parameters (ground thinning, DTM method).
     origin : sequence of 3 floats
@@ -699,11 +701,15 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
     ndarray of shape ``model.grid.shape``, float32
         NaN off the footprint.
     """
+    xyz = np.asarray(xyz, dtype=np.float64)
     ground = np.asarray(ground, dtype=bool)
+    if xyz.ndim != 2 or xyz.shape[1] < 3 or ground.shape != (len(xyz),):
+        raise InputError("The coordinates must be an (N, 3) array with one ground flag per point.")
+    ground = ground & np.all(np.isfinite(xyz[:, :3]), axis=1)
     if not ground.any():
         raise InputError("No ground point was given for the terrain.")
     mon = as_monitor(progress, is_cancelled)
-    out = _dtm_on(np.asarray(xyz, dtype=np.float64), ground, model.grid, model.footprint,
+    out = _dtm_on(xyz, ground, model.grid, model.footprint,
                   tuple(float(v) for v in origin), params, mon)
     mon.report(1.0)
     return out

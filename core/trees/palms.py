@@ -198,6 +198,9 @@ class PalmInventoryResult:
     terrain_dropped : int
         Tops found on the cloth's canopy heights whose checked height is
         below the minimum height (dropped).
+    dropped_xy : ndarray of shape ``(terrain_dropped, 2)``
+        Their positions (map coordinates; in the CRS's units from
+        :func:`palm_inventory_cloud`, as the trees).
 
     ``labels`` and the trees' ``smoothed`` / ``top_smoothed`` are the
     cloth's, on which the palms were found.
@@ -213,6 +216,7 @@ class PalmInventoryResult:
     notes: list = field(default_factory=list)
     terrain_checked: float = math.nan
     terrain_dropped: int = 0
+    dropped_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
 
 def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
@@ -468,7 +472,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     # the DTM lets the positions ignore the slope (tops on CHM + DTM)
     trees = detect_trees(chm.chm, chm.grid, params.pouring, progress=mon.sub(0.8, 1.0),
                          dtm=chm.dtm)
-    share, dropped = math.nan, 0
+    share, dropped = math.nan, np.zeros((0, 2))
     if check:
         share = 0.0
         if checked_chm is not None:
@@ -476,23 +480,29 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
             with np.errstate(invalid="ignore"):
                 lifted = checked_chm.dtm > chm.dtm + 1.0
             share = float(np.count_nonzero(lifted)) / max(int(np.count_nonzero(chm.footprint)), 1)
-            n = len(trees)
             trees = _heights_on(trees, checked_chm.chm)
-            trees = _drop_trees(trees, trees.height >= params.pouring.min_height)
-            dropped = n - len(trees)
+            high = trees.height >= params.pouring.min_height
+            dropped = np.column_stack([trees.x[~high], trees.y[~high]])
+            trees = _drop_trees(trees, high)
             chm = checked_chm
     mon.report(1.0)
     return PalmInventoryResult(trees=trees, chm=chm, ground_source=ground_source,
                                n_input=n_input, n_used=len(xyz), labels=labels, kept=kept,
-                               notes=notes, terrain_checked=share, terrain_dropped=dropped)
+                               notes=notes, terrain_checked=share, terrain_dropped=len(dropped),
+                               dropped_xy=dropped)
 
 
 def _checked_model(chm: CanopyHeightModel, checked_dtm: np.ndarray) -> CanopyHeightModel:
-    """``chm`` on the cloth's terrain raised towards ``checked_dtm`` (:data:`CHECK_RAMP`)."""
+    """``chm`` on the cloth's terrain raised towards ``checked_dtm`` (:data:`CHECK_RAMP`).
+
+    The raise is ``diff * w`` with ``diff`` the checked terrain above the cloth's and the
+    weight ``w`` rising linearly from 0 at ``CHECK_RAMP[0]`` to 1 at ``CHECK_RAMP[1]``.
+    """
     lo, hi = CHECK_RAMP
     with np.errstate(invalid="ignore"):
         diff = checked_dtm.astype(np.float64) - chm.dtm
-        dtm = chm.dtm + diff * np.clip((diff - lo) / (hi - lo), 0.0, 1.0)
+        dtm = np.where(np.isfinite(diff), chm.dtm + diff * np.clip((diff - lo) / (hi - lo), 0.0, 1.0),
+                       chm.dtm)
         heights = chm.dsm - dtm
     np.maximum(heights, 0, out=heights, where=chm.footprint)
     heights[~chm.footprint] = np.nan
@@ -548,4 +558,5 @@ def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmIn
                             withheld=cloud.withheld)
     if units.metric:
         return result
-    return replace(result, trees=result.trees.in_crs(units), chm=result.chm.in_crs(units))
+    return replace(result, trees=result.trees.in_crs(units), chm=result.chm.in_crs(units),
+                   dropped_xy=result.dropped_xy / units.horizontal)
