@@ -325,6 +325,43 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
 # -- resuming, failures, cancel, memory --------------------------------------------------------
 
 
+def test_palm_tiles_of_an_unclassified_slope_check_the_terrain(client, tmp_path):
+    """An unclassified estate on a 15-25 degree slope: every tile runs the cloth and the terrain
+    check, reports it in its summary, and the estate's heights match the truth as the single
+    cloud's do (seed 300, 15 points/m², 120 m, 2 x 2 files, 60 m tiles).  Measured on the
+    scene's arrays: mean |dh| 9.98 m with the cloth alone, 1.15 m checked, 0.81 m with the true
+    ground classes (at 15 points/m² the tops fall between the points); from the written files
+    1.07 m single and 1.09 m tiled, 3 tops dropped by both."""
+    from grove.core import match_trees, read_cloud, trees
+    from grove.core.tiles import iter_trees, palm_inventory_tiles
+    from grove.synthetic import make_plantation, plantation_member
+
+    scene = make_plantation(plantation_member("steep", 300, density=15, size=120.0), seed=300)
+    folder = write_split(scene, str(tmp_path / "steep"), str(tmp_path / "steep.laz"))
+    params = trees.PalmInventoryParams()
+    single = trees.palm_inventory_cloud(read_cloud(str(tmp_path / "steep.laz")), params)
+    res = palm_inventory_tiles(folder, str(tmp_path / "out"), params, tile_size=60, buffer=30,
+                               client=client)
+    summaries = list(res.summaries.values())
+    assert {s["ground_source"] for s in summaries if s["points"]} == {"csf"}
+    assert all(s["terrain_checked"] is not None for s in summaries if s["points"])
+    assert res.extra["terrain_checked"] > 0.5
+    assert res.extra["terrain_dropped"] == sum(s.get("terrain_dropped", 0) for s in summaries)
+    t = scene.truth.trees
+    ref, ref_h = np.c_[t["x"], t["y"]], np.asarray(t["height"], float)
+    got = [b for b in iter_trees(res.folder, res.tiles)]
+    xy = np.concatenate([np.c_[b.x, b.y] for b in got])
+    h = np.concatenate([b.height for b in got])
+    tiled, one = (match_trees(ref, xy, 2.0, ref_h, h),
+                  match_trees(ref, np.c_[single.trees.x, single.trees.y], 2.0, ref_h, single.trees.height))
+    print(f"\nsingle: MA {one.mapping_accuracy:.3f} |dh| {one.mean_abs_dh:.2f} m, dropped "
+          f"{single.terrain_dropped}; tiles: MA {tiled.mapping_accuracy:.3f} |dh| "
+          f"{tiled.mean_abs_dh:.2f} m, dropped {res.extra['terrain_dropped']}")
+    assert h.min() >= params.pouring.min_height
+    assert tiled.mapping_accuracy >= one.mapping_accuracy - 0.02 and tiled.mapping_accuracy >= 0.9
+    assert tiled.mean_abs_dh <= one.mean_abs_dh + 0.1 and one.mean_abs_dh <= 1.4
+
+
 def test_rerun_skips_finished_tiles_and_redoes_missing_ones(scenes, client, palm_run, tmp_path):
     from grove.core import InputError, trees
     from grove.core.tiles import palm_inventory_tiles
