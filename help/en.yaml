@@ -358,7 +358,7 @@ palminventory: >-
   height is dropped (bare ground under a hanging cloth). On 144 unclassified generated plantations that
   no value was chosen on, the worst mean height error of a scene fell from 14.7 m to 0.73 m (median
   0.36 m to 0.18 m); the positions are the same, the mapping accuracy rose in 37 scenes and fell in
-  none; the chain takes about 1.3 times as long. The log says on how much of the area the cloth lay
+  none; the chain takes 1.2-1.6 times as long (more at higher densities). The log says on how much of the area the cloth lay
   more than 1 m below the checked terrain. Off: the cloth's terrain alone, as in the paper.</dd><dt>Model (optional)</dt><dd>A trained
   multi-scale classifier (.json, from <i>Train a multi-scale point classifier</i>). Empty: no classification;
   every vegetation above the minimum height can become a tree.</dd><dt>Palm classes and ground classes

@@ -140,7 +140,7 @@ class PalmInventoryParams:
         28 of 60 tuning scenes above 0.5 m); checked, the worst tuning scene
         is 0.50 m, the worst of 144 validation scenes 0.73 m (14.7 m
         unchecked), the mapping accuracy rose in 37 of them and fell in none,
-        and the chain takes about 1.3 times as long.
+        and the chain takes 1.2-1.6 times as long (benchmarks/terrain_check.py).
     """
 
     resolution: float = 0.25
