@@ -553,9 +553,9 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
     with atomic_output(out_path) as tmp:
         with open(tmp, "wb") as fh:
             header = reader.header
-            from ..io.las import _is_copc_record, drop_copc_records
+            from ..io.las import drop_copc_records, is_copc_record
 
-            if any(_is_copc_record(v) for v in header.vlrs):
+            if any(is_copc_record(v) for v in header.vlrs):
                 import copy
 
                 header = copy.deepcopy(header)         # a thinned COPC is a plain LAS/LAZ
@@ -569,7 +569,7 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
                     if len(idx):
                         writer.write_points(pts[idx])
                         n_kept += len(idx)
-                evlrs = [v for v in (reader.evlrs or []) if not _is_copc_record(v)]
+                evlrs = [v for v in (reader.evlrs or []) if not is_copc_record(v)]
                 if evlrs and reader.header.version.minor >= 4:
                     writer.write_evlrs(vlr_list(evlrs))
         mon.check()

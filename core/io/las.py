@@ -618,7 +618,7 @@ def _write_layers(cloud: PointCloud, fh, monitor) -> None:
 _WRITE_BLOCK = 150_000
 
 
-def _is_copc_record(vlr) -> bool:
+def is_copc_record(vlr) -> bool:
     return getattr(vlr, "user_id", "").rstrip("\0") == "copc"
 
 
@@ -631,15 +631,15 @@ def _drop_copc(las) -> None:
     """
     drop_copc_records(las.header)
     if getattr(las, "evlrs", None):
-        keep = [v for v in las.evlrs if not _is_copc_record(v)]
+        keep = [v for v in las.evlrs if not is_copc_record(v)]
         if len(keep) != len(las.evlrs):
             las.evlrs = shim.vlr_list(keep)
 
 
 def drop_copc_records(header) -> None:
     """Remove the COPC info VLR (and a hierarchy VLR) from a ``laspy.LasHeader``, in place."""
-    if any(_is_copc_record(v) for v in header.vlrs):
-        header.vlrs = shim.vlr_list([v for v in header.vlrs if not _is_copc_record(v)])
+    if any(is_copc_record(v) for v in header.vlrs):
+        header.vlrs = shim.vlr_list([v for v in header.vlrs if not is_copc_record(v)])
 
 
 def _write_las(las, fh, do_compress: bool, laz_backend=None, monitor=None) -> None:

@@ -643,13 +643,19 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     dsm = fill_gaps(dsm, holes, mon.sub(0.85, 0.98))
     dsm[~footprint] = np.nan
 
+    chm = canopy_heights(dsm, dtm, footprint)
+    mon.report(1.0)
+    return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm,
+                             footprint=footprint, n_ground=n_ground, n_surface=n_surface,
+                             n_filled=n_filled)
+
+
+def canopy_heights(dsm: np.ndarray, dtm: np.ndarray, footprint: np.ndarray) -> np.ndarray:
+    """``dsm - dtm``, at least 0 on the footprint and NaN off it (float32, shape of ``dsm``)."""
     chm = dsm - dtm
     np.maximum(chm, 0, out=chm, where=footprint)
     chm[~footprint] = np.nan
-    mon.report(1.0)
-    return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm.astype(np.float32, copy=False),
-                             footprint=footprint, n_ground=n_ground, n_surface=n_surface,
-                             n_filled=n_filled)
+    return chm.astype(np.float32, copy=False)
 
 
 def _dtm_on(xyz, ground, grid, footprint, origin, params, mon):

@@ -43,7 +43,7 @@ from ..ground.classify import classify_ground
 from ..ground.csf import CSF
 from ..io.las import PointCloud
 from ..progress import as_monitor
-from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model, terrain_on
+from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model, canopy_heights, terrain_on
 from .pouring import PALM_PARAMS, PouringParams, TreeDetection, detect_trees
 
 __all__ = ["PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory",
@@ -275,14 +275,7 @@ def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
     ix = np.floor((xyz[:, 0] - x0) / cell).astype(np.int64)
     iy = np.floor((xyz[:, 1] - y0) / cell).astype(np.int64)
     H, W = int(iy.max()) + 1, int(ix.max()) + 1
-    bound = np.full(H * W, np.inf)
-    key = iy[cloth] * W + ix[cloth]
-    z = xyz[cloth, 2]
-    order = np.lexsort((z, key))                   # per cell, its lowest cloth point first
-    ks = key[order]
-    first = np.r_[True, ks[1:] != ks[:-1]]
-    bound[ks[first]] = z[order[first]]
-    bound = bound.reshape(H, W)
+    bound = _cell_lows(ix[cloth], iy[cloth], xyz[cloth, 2], (H, W))
     step, diag = slope * cell, slope * cell * math.sqrt(2.0)
     for _ in range(max(1, int(round(radius / cell)))):
         p = np.pad(bound, 1, constant_values=np.inf)
@@ -316,15 +309,20 @@ def _high_ground(xyz, ground, cell, tolerance):
     ix = np.floor((g[:, 0] - g[:, 0].min()) / cell).astype(np.int64)
     iy = np.floor((g[:, 1] - g[:, 1].min()) / cell).astype(np.int64)
     shape = (int(iy.max()) + 1, int(ix.max()) + 1)
-    key = iy * shape[1] + ix
-    order = np.lexsort((g[:, 2], key))
-    ks = key[order]
-    first = np.r_[True, ks[1:] != ks[:-1]]
-    floor = np.full(shape[0] * shape[1], np.inf)
-    floor[ks[first]] = g[order[first], 2]  # the lowest point of each cell
-    floor = ndimage.minimum_filter(floor.reshape(shape), size=3, mode="nearest")
+    floor = ndimage.minimum_filter(_cell_lows(ix, iy, g[:, 2], shape), size=3, mode="nearest")
     out[idx] = g[:, 2] > floor[iy, ix] + tolerance
     return out
+
+
+def _cell_lows(ix, iy, z, shape):
+    """The lowest ``z`` of each cell ``(iy, ix)`` of a grid of ``shape`` (``inf`` where empty)."""
+    key = iy * shape[1] + ix
+    order = np.lexsort((z, key))                   # per cell, its lowest point first
+    ks = key[order]
+    first = np.r_[True, ks[1:] != ks[:-1]]
+    lows = np.full(shape[0] * shape[1], np.inf)
+    lows[ks[first]] = z[order[first]]
+    return lows.reshape(shape)
 
 
 def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
@@ -503,10 +501,8 @@ def _checked_model(chm: CanopyHeightModel, checked_dtm: np.ndarray) -> CanopyHei
         diff = checked_dtm.astype(np.float64) - chm.dtm
         dtm = np.where(np.isfinite(diff), chm.dtm + diff * np.clip((diff - lo) / (hi - lo), 0.0, 1.0),
                        chm.dtm)
-        heights = chm.dsm - dtm
-    np.maximum(heights, 0, out=heights, where=chm.footprint)
-    heights[~chm.footprint] = np.nan
-    return replace(chm, dtm=dtm.astype(np.float32), chm=heights.astype(np.float32))
+    dtm = dtm.astype(np.float32)
+    return replace(chm, dtm=dtm, chm=canopy_heights(chm.dsm, dtm, chm.footprint))
 
 
 def _heights_on(trees: TreeDetection, chm: np.ndarray) -> TreeDetection:
