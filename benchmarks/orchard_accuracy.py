@@ -12,7 +12,7 @@ mapped with ``grove.core.occupancy.orchard_map`` in four variants:
   Beta posterior) / on (``neighbourhood=STRENGTH`` points),
 * for reference, Grove's refinement as it was before (no detrend, column
   gap 0.5 m, no neighbourhood prior), and
-* the default: the refinement and the neighbourhood prior over the
+* the default: the refinement, the side rule and the neighbourhood prior over the
   adaptive ground (``ground_method='adaptive'``) instead of the coarse cloth,
 
 and scored against the generator's truth:
@@ -54,8 +54,10 @@ VARIANTS = {             # name -> (OrchardMapParams overrides, neighbourhood st
     "paper + nb": (dict(refine=False, ground_method="csf"), STRENGTH),
     "refine": (dict(refine=True, ground_method="csf"), 0.0),
     "refine + nb": (dict(refine=True, ground_method="csf"), STRENGTH),
-    "refine before": (dict(refine=True, detrend=False, column_gap=0.5, ground_method="csf"), 0.0),
-    "default": (dict(), STRENGTH),         # refine + nb with the adaptive ground under the band
+    "refine before": (dict(refine=True, detrend=False, column_gap=0.5, side_step=0.0,
+                           ground_method="csf"), 0.0),
+    "no sides": (dict(side_step=0.0), STRENGTH),       # the default before the side rule
+    "default": (dict(), STRENGTH),         # refine + nb + sides with the adaptive ground under the band
 }
 THRESHOLDS = np.round(np.arange(0.0, 1.0001, 0.005), 3)     # grid for the fixed-threshold choice
 

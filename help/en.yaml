@@ -288,11 +288,11 @@ orchardmap: >-
   keeps a vote: a point is off-ground when it is more than the fine threshold above the smoothed cloth
   <i>or</i> 0.5 m or more above the plain one. And a ground point lying the fine threshold (0.2 m) or more
   below an off-ground point of its own map cell counts as off-ground: it is the foot of a bush wall or
-  lies under a canopy, not driveable ground. The two settings below also belong to the refinement. Off:
+  lies under a canopy, not driveable ground. The three settings below also belong to the refinement. Off:
   the paper's rule, cloths and prior, off-ground when |height above the plain fine cloth| &ge; the fine
   threshold; with GROUND_METHOD 0 exactly what the graphical model computes. On the orchard family of docs/accuracy.md the
   paper's rule falls to min(precision, recall) 0.33 in alleys of tall grass; with the refinement the worst
-  member scores 0.84-0.90.</dd><dt>Remove the site's mean tilt before the cloths (DETREND; with the
+  member scores 0.85-0.93.</dd><dt>Remove the site's mean tilt before the cloths (DETREND; with the
   refinement, advanced, default on)</dt><dd>A plane fitted through the low points of every 2 m column is
   subtracted before both cloth simulations and added back afterwards, so heights above the ground keep
   their meaning. A cloth dropped onto a 15-25 % slope hangs metres below the uphill part of the cloud and
@@ -305,7 +305,16 @@ orchardmap: >-
   is the posterior of its eight neighbours' pooled counts (m), weighing as s points: E = (s&middot;m + k) /
   (s + n). Cells without points stay unknown. It raises the worst case of sparse clouds by up to 0.06 and
   leaves dense ones (8 and more points per cell) practically unchanged. 0 is the method's per-cell
-  prior.</dd><dt>ROS free / occupied
+  prior.</dd><dt>Obstacle sides (SIDE_STEP; m, with the refinement, advanced, default 0.1, 0 = off)</dt><dd>The
+  smoothed cloth that settles on tall grass also climbs the rounded sides of low bushes standing in
+  it, so a ring of cells around each such bush read driveable. A cell beside an obstacle cell (one
+  with at least half of its points off-ground) whose highest point stands this much or more above
+  its own highest point lies on that obstacle's side: its points 0.15 m or more above the ground,
+  where the smoothed cloth lies 0.3 m or more above the ground (it has climbed onto something),
+  count as off-ground. Bare ground beside a bush, and the foot of tall bushes the cloth does not
+  climb, are left alone. On the orchard family's validation scenes (docs/accuracy.md) it lifts the
+  worst member, low bushes in tall grass, by 0.018-0.025 in min(precision, recall) at every density
+  (1500 points/m&sup2;: 0.882 to 0.907); no member's worst case falls by more than 0.002.</dd><dt>ROS free / occupied
   thresholds (FREE_THRESH, OCCUPIED_THRESH; advanced, defaults 0.196 / 0.65)</dt><dd>For the ROS map,
   as in grove:occupancygrid.</dd></dl><h3>Outputs</h3><ul><li><b>Occupancy map</b>: float32 GeoTIFF,
   band 1 = posterior mean E (0 driveable to 1 obstacle), nodata where no point fell, in the input's
@@ -318,7 +327,8 @@ orchardmap: >-
   COVERAGE, CELLS.</li></ul><p>Caveats: photogrammetry sees no ground under dense bushes; those cells
   are decided by the bush points above them. Tall grass is an obstacle above the fine threshold. Bushes
   of about 1 m or less standing in grass of 0.3 m or more are the hardest case: both cloths rest on the
-  grass, the bush stands only 0.35-0.65 m above them, and parts of it can read as free. The
+  grass, the bush stands only 0.35-0.65 m above them, and parts of it can read as free (the side
+  rule gives back most of their rims, not the grass tops the plain cloth's vote calls obstacles). The
   published map separates obstacles from driveable ground at E = 0.4013 with precision and recall
   above 0.97; check yours with <i>Evaluate map against labelled areas</i>.</p><p>References: Deriving
   precise orchard maps for unmanned ground vehicles from UAV images (the method and its defaults);
@@ -713,7 +723,7 @@ orchardmaptiles: >-
   (default: data-driven), Alpha, Beta (advanced, manual prior, default 1)</dt><dd>As in grove:orchardmap;
   the data-driven prior is that of the whole area.</dd><dt>Grove refinement (advanced, default on), Remove
   the site's mean tilt (DETREND; advanced, default on), Neighbourhood prior strength (NEIGHBOURHOOD;
-  points, advanced, default 1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
+  points, advanced, default 1), Obstacle sides (SIDE_STEP; m, advanced, default 0.1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
   buffer; the neighbourhood of a cell on a tile's edge includes the neighbouring tile's cells.</dd><dt>Tile size (TILE_SIZE; m, default 0 = automatic)</dt><dd>Snapped to a
   multiple of the cell size and of both cloth resolutions, so that the tiles' maps lie on one grid.
   0 chooses the largest tile whose buffered points and cells need about 2 GiB of memory; a tile size

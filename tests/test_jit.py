@@ -239,6 +239,30 @@ def test_orchard_map_is_bitwise_the_numpy_one(monkeypatch, ignored):
     assert a.map.prior == b.map.prior
 
 
+def test_cell_tops_and_obstacle_sides_are_the_numpy_ones(monkeypatch):
+    """The side rule's per-cell maxima both ways, points outside the grid left out."""
+    from grove.core import GridSpec
+    from grove.core.occupancy.orchard import _cell_tops, _obstacle_sides
+
+    rng = np.random.default_rng(7)
+    n = 50_000
+    flat = rng.integers(0, 400, n).astype(np.int32)
+    inside = rng.random(n) > 0.05
+    base = rng.random(400)                              # a rough surface, cell by cell
+    height = (base[flat] + rng.random(n) * 0.3).astype(np.float32)
+    above = (height - rng.random(n) * 0.8).astype(np.float32)
+    off = rng.random(n) < np.where(flat % 3 == 0, 0.8, 0.1)      # every third cell an obstacle
+    grid = GridSpec(0.0, 1.0, 0.05, 20, 20)
+    a, b = _both(monkeypatch, lambda: _cell_tops(flat, inside, height, 400))
+    assert np.array_equal(a, b)
+    top = np.full(400, -np.inf, np.float32)
+    np.maximum.at(top, flat[inside], height[inside])
+    assert np.array_equal(a, top)
+    a, b = _both(monkeypatch, lambda: _obstacle_sides(flat, inside, height, above, off, grid,
+                                                       0.1, 0.15, 0.3))
+    assert np.array_equal(a, b) and 0 < a.sum() < (~off).sum()
+
+
 def test_coordinates_are_bitwise_the_numpy_ones(monkeypatch):
     path = os.path.join(DATA, "samp11-utm.laz")
     if not os.path.exists(path):

@@ -461,6 +461,35 @@ def test_column_rule_switch_is_validated():
         core.OrchardMapParams(column_gap=-1)
 
 
+def test_obstacle_sides_hand_made():
+    """The side rule on a 5 x 3 grid, every case computed by hand."""
+    from grove.core import GridSpec
+    from grove.core.occupancy.orchard import _obstacle_sides
+
+    grid = GridSpec(0.0, 0.15, 0.05, 5, 3)          # flat index = row * 5 + column
+    # cell 6 (row 1, col 1): an obstacle cell, top 1.0; cell 7: half off -> also one, top 0.6
+    flat = np.array([6, 6, 5, 5, 5, 0, 7, 7, 2, 9, 5])
+    height = np.array([1.0, 0.9, 0.4, 0.1, 0.35, 0.95, 0.5, 0.6, 0.3, 0.3, 0.4], np.float32)
+    above = np.array([0.5, 0.4, 0.05, -0.25, 0.15, 0.1, 0.1, 0.3, -0.2, -0.2, 0.05], np.float32)
+    off = np.array([1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0], bool)
+    inside = np.ones(flat.size, bool)
+    inside[10] = False
+    got = _obstacle_sides(flat, inside, height, above, off, grid, 0.1, 0.15, 0.3)
+    # 2: beside cell 6 (1.0 - 0.4 >= 0.1), 0.4 m up, the cloth 0.35 m above the ground -> side
+    # 3: only 0.1 m above the ground; 4: the cloth only 0.2 m above the ground
+    # 5: cell 0's top (0.95) is within 0.1 of cell 6's; 6: in an obstacle cell itself
+    # 8: cell 2 lies beside cells 6 and 7 -> side; 9: cell 9 has no obstacle cell beside it
+    # 10: outside the grid
+    assert got.tolist() == [False, False, True, False, False, False, False, False, True, False, False]
+    assert not _obstacle_sides(flat, inside, height, above, off, grid, 0.75, 0.15, 0.3)[8]   # 0.7 below
+    p = core.OrchardMapParams()
+    assert (p.side_step, p.side_height, p.side_climb) == (0.1, 0.15, 0.3)
+    with pytest.raises(core.InputError, match="side step must be 0 m or more"):
+        core.OrchardMapParams(side_step=-0.1)
+    with pytest.raises(core.InputError, match="side climb"):
+        core.OrchardMapParams(side_climb=float("nan"))
+
+
 def test_bush_cells_centre_and_touched_rules():
     from grove.core import GridSpec
 

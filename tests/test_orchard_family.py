@@ -155,3 +155,33 @@ def test_orchard_map_detrend_leaves_input_and_flat_sites_alone():
     a = core.orchard_map(flat.xyz - o, o, core.OrchardMapParams()).map
     b = core.orchard_map(flat.xyz - o, o, core.OrchardMapParams(detrend=False)).map
     assert np.array_equal(a.k, b.k)          # a tilt below 2 % is left alone
+
+
+# --------------------------------------------------------------------------- obstacle sides
+
+def test_side_rule_on_low_bushes_in_tall_grass():
+    """Low bushes (0.8-1.1 m) in 0.45-0.6 m grass: the side rule gives back their rims.
+
+    The family's worst member (``low_grassy``, seed 100, which no default was
+    chosen on) at 1500 points/m^2: min(P, R) at the best threshold 0.891
+    without the rule, 0.922 with it; the points it turns off-ground are
+    mostly the bushes' own.
+    """
+    p = synthetic.orchard_family_member("low_grassy", 100, density=1500)
+    s = synthetic.make_orchard(p, seed=100)
+    origin = np.floor(s.xyz.min(axis=0))
+    xyz = s.xyz - origin
+    scores, ground = {}, {}
+    for step in (0.0, 0.1):
+        res = core.orchard_map(xyz, origin, core.OrchardMapParams(side_step=step))
+        best = occupancy_best_threshold(res.map.mean(), s.truth.bush_cells(res.map.grid, "touched"))
+        scores[step] = min(best["precision"], best["recall"])
+        ground[step] = res.ground
+    print(f"\nlow_grassy seed 100, 1500/m^2: min(P, R) {scores[0.0]:.4f} without the side rule, "
+          f"{scores[0.1]:.4f} with it")
+    assert scores[0.1] >= 0.915 and scores[0.1] >= scores[0.0] + 0.02
+    turned = ground[0.0] & ~ground[0.1]
+    assert not np.any(ground[0.1] & ~ground[0.0])          # the rule only adds off-ground points
+    bush = np.count_nonzero(s.labels[turned] == 5) / np.count_nonzero(turned)
+    print(f"{np.count_nonzero(turned)} points turned off-ground, {bush:.1%} of them bush")
+    assert bush >= 0.7

@@ -46,6 +46,16 @@ def count_cells(flat, inside, off, n, k):
 
 
 @nb.njit(cache=True, nogil=True)
+def cell_tops(flat, inside, values, top):
+    """``top[cell] = max(top[cell], values[i])`` over the inside points (float32 ``top``)."""
+    for i in range(flat.shape[0]):
+        if inside[i]:
+            v = np.float32(values[i])
+            if v > top[flat[i]]:
+                top[flat[i]] = v
+
+
+@nb.njit(cache=True, nogil=True)
 def under_obstacles(flat, z, off, cells, gap, out):
     """Ground points ``gap`` or more below an off-ground point of their cell (float32 tops)."""
     top = np.full(cells, -np.inf, dtype=np.float32)

@@ -159,6 +159,95 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
     return out
 
 
+def _cell_tops(flat: np.ndarray, inside: np.ndarray, values: np.ndarray, cells: int) -> np.ndarray:
+    """Highest of ``values`` per flat cell index over the inside points (``-inf`` where none), float32.
+
+    Repeated scatter assignment, as in :func:`_under_obstacles`: ``top[cell] = v``
+    keeps one writer per cell and the points still above it write again.
+
+    Returns
+    -------
+    ndarray of float32, shape (cells,)
+    """
+    top = np.full(cells, -np.inf, dtype=np.float32)
+    kern = kernels(flat.size)
+    if kern is not None:
+        kern.cell_tops(flat, np.asarray(inside, dtype=bool), values, top)
+        return top
+    sel = None if inside.all() else np.flatnonzero(inside)
+    idx = np.asarray(flat if sel is None else flat[sel])
+    v = np.asarray(values if sel is None else values[sel], dtype=np.float32)
+    while idx.size:
+        top[idx] = v
+        higher = v > top[idx]
+        idx = idx[higher]
+        v = v[higher]
+    return top
+
+
+def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
+                    above_cloth: np.ndarray, off: np.ndarray, grid, step: float,
+                    lift: float, climb: float) -> np.ndarray:
+    """Ground points on the sloping side of an obstacle that the smoothed cloth climbed onto.
+
+    The slope-smoothed fine cloth settles on patches of tall grass, which is
+    what it is for; it also climbs the rounded sides of low bushes standing in
+    such grass, so a ring of cells around each bush reads driveable.  Those
+    cells are recognised from their neighbours:
+
+    * an *obstacle cell* has at least half of its points off-ground;
+    * a cell that is not one, beside (8-neighbours) an obstacle cell whose
+      highest point stands ``step`` or more above its own highest point, is
+      on that obstacle's side;
+    * its points count as off-ground where they stand ``lift`` or more above
+      the ground under the height band **and** the smoothed cloth there lies
+      ``climb`` or more above that ground (the cloth has climbed onto
+      something).  On bare ground beside a bush, and beside tall bushes the
+      cloth does not climb, nothing changes.
+
+    Parameters
+    ----------
+    flat, inside : ndarray, shape (N,)
+        Map cell of every point and whether it lies in the grid.
+    height : ndarray of float32, shape (N,)
+        Height above the ground under the height band (the coarse pass).
+    above_cloth : ndarray of float32, shape (N,)
+        Height above the smoothed fine cloth.
+    off : ndarray of bool, shape (N,)
+        Off-ground points so far.
+    grid : GridSpec
+    step, lift, climb : float
+        Metres.
+
+    Returns
+    -------
+    ndarray of bool, shape (N,): the ground points to count as off-ground.
+    """
+    from scipy import ndimage
+
+    cells = grid.width * grid.height
+    counter = OccupancyCounter(grid)
+    counter.add_cells(flat, inside, off)
+    n, k = counter._n, counter._k
+    core = k >= n - k
+    core &= n > 0
+    del counter, n, k
+    top = _cell_tops(flat, inside, height, cells)
+    beside = ndimage.maximum_filter(np.where(core, top, np.float32(-np.inf)).reshape(grid.shape),
+                                    size=3, mode="constant", cval=-np.inf).ravel()
+    with np.errstate(invalid="ignore"):          # -inf - -inf where no cell holds points
+        beside -= top
+        side = beside >= np.float32(step)
+    side &= ~core
+    del beside, top, core
+    out = side[flat]
+    out &= inside
+    out &= ~off
+    out &= height >= np.float32(lift)
+    out &= (height - above_cloth) >= np.float32(climb)
+    return out
+
+
 def _remove_plane(pts: np.ndarray, a: float, b: float) -> None:
     """``pts[:, 2] -= a x + b y`` in place, in blocks (no full-size temporaries)."""
     n = pts.shape[0]
@@ -242,6 +331,19 @@ class OrchardMapParams:
         the fine class threshold; 0 disables).  It stands at the foot of a bush wall or under a
         canopy, so it is no evidence that a robot can drive through the
         cell (see :func:`_under_obstacles`).
+    side_step : float
+        With ``refine``: the side rule (see :func:`_obstacle_sides`; 0
+        disables), m (0.1).  A cell beside an obstacle cell whose highest
+        point stands ``side_step`` or more above its own, where the smoothed
+        cloth lies ``side_climb`` or more above the ground, counts its points
+        ``side_height`` or more above the ground as off-ground: they are the
+        side of a low bush that the smoothed cloth climbed onto.  Chosen on
+        the orchard family's tuning seeds (0-3) by the worst case: the worst
+        member (low bushes in tall grass) rose from 0.882 to 0.897 at 600
+        points/m^2, 0.922 to 0.934 at 1500 and 0.936 to 0.945 at 3000; 3 of
+        the 84 scenes lost more than 0.002 (at most 0.004).
+    side_height, side_climb : float
+        See ``side_step``, m (0.15 and 0.3).
     outlier_depth : float
         Points more than this below their 10 m neighbourhood (see
         :func:`gross_low_outliers`) are removed before the cloths are
@@ -294,6 +396,9 @@ class OrchardMapParams:
     vote_threshold: float = 0.5
     outlier_depth: float = 5.0
     column_gap: float = 0.2
+    side_step: float = 0.1
+    side_height: float = 0.15
+    side_climb: float = 0.3
     ground_method: str = GROUND_ADAPTIVE
     detrend: Optional[bool] = None
     neighbourhood: Optional[float] = None
@@ -327,6 +432,12 @@ class OrchardMapParams:
             raise InputError(f"The vote threshold must be greater than 0 m (got {self.vote_threshold}).")
         if not (math.isfinite(self.column_gap) and self.column_gap >= 0):
             raise InputError(f"The column gap must be 0 m or more (got {self.column_gap}).")
+        for name in ("side_step", "side_height", "side_climb"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise InputError(
+                    f"The {name.replace('_', ' ')} must be 0 m or more (got {v}); a side step of 0 "
+                    "turns the side rule off.")
         if not (math.isfinite(self.fine_threshold) and self.fine_threshold > 0):
             raise InputError(f"The fine class threshold must be greater than 0 m (got {self.fine_threshold}).")
         if not (math.isfinite(self.cell_size) and self.cell_size > 0):
@@ -515,6 +626,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         kern = kernels(pts.shape[0])
         kept_pts = kern.take_rows(pts, keep_use, 2 * threads()) if kern is not None else pts[keep_use]
     del pts
+    sides = params.refine and params.side_step > 0
+    h_kept = h_coarse[keep_use] if sides else None
     if not keep_heights:
         del h_coarse
     kb = bbox(kept_pts)
@@ -549,7 +662,9 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     flat, inside = cells_job.result()
     del pool, cells_job
     if not keep_heights:
-        h_fine = fine_cloth = None
+        fine_cloth = None
+        if not sides:
+            h_fine = None
     timings["fine"] = time.perf_counter() - t0
     if not ground_kept.any():
         raise InputError(
@@ -558,6 +673,12 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
 
     # 4. counts and the posterior
     t0 = time.perf_counter()
+    if sides:
+        ground_kept &= ~_obstacle_sides(flat, inside, h_kept, h_fine, ~ground_kept, grid,
+                                        params.side_step, params.side_height, params.side_climb)
+        del h_kept
+        if not keep_heights:
+            h_fine = None
     if params.refine and params.column_gap > 0:
         under = _under_obstacles(flat, kept_pts[:, 2], ~ground_kept, grid.width * grid.height,
                                  params.column_gap)
