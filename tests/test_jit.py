@@ -239,8 +239,8 @@ def test_orchard_map_is_bitwise_the_numpy_one(monkeypatch, ignored):
     assert a.map.prior == b.map.prior
 
 
-def test_cell_tops_and_obstacle_sides_are_the_numpy_ones(monkeypatch):
-    """The side rule's per-cell maxima both ways, points outside the grid left out."""
+def test_obstacle_sides_are_the_numpy_ones(monkeypatch):
+    """The side rule both ways (cells, tops, neighbours), points outside the grid left out."""
     from grove.core import GridSpec
     from grove.core.occupancy.orchard import _cell_tops, _obstacle_sides
 
@@ -253,12 +253,10 @@ def test_cell_tops_and_obstacle_sides_are_the_numpy_ones(monkeypatch):
     above = (height - rng.random(n) * 0.8).astype(np.float32)
     off = rng.random(n) < np.where(flat % 3 == 0, 0.8, 0.1)      # every third cell an obstacle
     grid = GridSpec(0.0, 1.0, 0.05, 20, 20)
-    a, b = _both(monkeypatch, lambda: _cell_tops(flat, inside, height, 400))
-    assert np.array_equal(a, b)
     top = np.full(400, -np.inf, np.float32)
     np.maximum.at(top, flat[inside], height[inside])
-    assert np.array_equal(a, top)
-    a, b = _both(monkeypatch, lambda: _obstacle_sides(flat, inside, height, above, off, grid,
+    assert np.array_equal(_cell_tops(flat, inside, height, 400), top)     # the numpy path's tops
+    a, b = _both(monkeypatch, lambda: _obstacle_sides(flat, inside, height, above, ~off, grid,
                                                        0.1, 0.15, 0.3))
     assert np.array_equal(a, b) and 0 < a.sum() < (~off).sum()
 

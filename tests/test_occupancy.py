@@ -474,14 +474,14 @@ def test_obstacle_sides_hand_made():
     off = np.array([1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0], bool)
     inside = np.ones(flat.size, bool)
     inside[10] = False
-    got = _obstacle_sides(flat, inside, height, above, off, grid, 0.1, 0.15, 0.3)
+    got = _obstacle_sides(flat, inside, height, above, ~off, grid, 0.1, 0.15, 0.3)
     # 2: beside cell 6 (1.0 - 0.4 >= 0.1), 0.4 m up, the cloth 0.35 m above the ground -> side
     # 3: only 0.1 m above the ground; 4: the cloth only 0.2 m above the ground
     # 5: cell 0's top (0.95) is within 0.1 of cell 6's; 6: in an obstacle cell itself
     # 8: cell 2 lies beside cells 6 and 7 -> side; 9: cell 9 has no obstacle cell beside it
     # 10: outside the grid
     assert got.tolist() == [False, False, True, False, False, False, False, False, True, False, False]
-    assert not _obstacle_sides(flat, inside, height, above, off, grid, 0.75, 0.15, 0.3)[8]   # 0.7 below
+    assert not _obstacle_sides(flat, inside, height, above, ~off, grid, 0.75, 0.15, 0.3)[8]   # 0.7 below
     p = core.OrchardMapParams()
     assert (p.side_step, p.side_height, p.side_climb) == (0.1, 0.15, 0.3)
     with pytest.raises(core.InputError, match="side step must be 0 m or more"):

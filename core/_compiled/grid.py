@@ -45,14 +45,65 @@ def count_cells(flat, inside, off, n, k):
     return outside
 
 
-@nb.njit(cache=True, nogil=True)
-def cell_tops(flat, inside, values, top):
-    """``top[cell] = max(top[cell], values[i])`` over the inside points (float32 ``top``)."""
-    for i in range(flat.shape[0]):
-        if inside[i]:
-            v = np.float32(values[i])
-            if v > top[flat[i]]:
-                top[flat[i]] = v
+@nb.njit(cache=True, nogil=True, parallel=True)
+def cell_counts_tops(flat, inside, ground, height, n, k, top, parts):
+    """Points, off-ground points and the highest ``height`` per cell, in ``parts`` bands of cells.
+
+    Each band is one task that reads every point and writes only its own cells.
+    """
+    cells = n.shape[0]
+    for p in nb.prange(parts):
+        lo = cells * p // parts
+        hi = cells * (p + 1) // parts
+        for i in range(flat.shape[0]):
+            c = flat[i]
+            if c < lo or c >= hi or not inside[i]:
+                continue
+            n[c] += 1
+            if not ground[i]:
+                k[c] += 1
+            v = np.float32(height[i])
+            if v > top[c]:
+                top[c] = v
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def side_cells(n, k, top, width, rows, step, side):
+    """The side rule's cells (:func:`grove.core.occupancy.orchard._obstacle_sides`), into ``side``.
+
+    ``n``, ``k``, ``top`` from :func:`cell_counts_tops`.
+    """
+    s = np.float32(step)
+    for r in nb.prange(rows):
+        for c in range(width):
+            i = r * width + c
+            side[i] = False
+            if n[i] == 0 or k[i] >= n[i] - k[i]:
+                continue
+            best = np.float32(-np.inf)
+            for dr in range(-1, 2):
+                rr = r + dr
+                if rr < 0 or rr >= rows:
+                    continue
+                for dc in range(-1, 2):
+                    cc = c + dc
+                    if cc < 0 or cc >= width:
+                        continue
+                    j = rr * width + cc
+                    if n[j] > 0 and k[j] >= n[j] - k[j] and top[j] > best:
+                        best = top[j]
+            side[i] = np.float32(best - top[i]) >= s
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def side_points(flat, inside, ground, height, above, side, lift, climb, out):
+    """The side rule's per-point test (:func:`grove.core.occupancy.orchard._obstacle_sides`)."""
+    g = np.float32(lift)
+    c = np.float32(climb)
+    for i in nb.prange(flat.shape[0]):
+        h = height[i]
+        out[i] = (inside[i] and ground[i] and side[flat[i]] and h >= g
+                  and np.float32(h - above[i]) >= c)
 
 
 @nb.njit(cache=True, nogil=True)

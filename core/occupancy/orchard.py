@@ -162,7 +162,8 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
 def _cell_tops(flat: np.ndarray, inside: np.ndarray, values: np.ndarray, cells: int) -> np.ndarray:
     """Highest of ``values`` per flat cell index over the inside points (``-inf`` where none), float32.
 
-    Repeated scatter assignment, as in :func:`_under_obstacles`: ``top[cell] = v``
+    The numpy path of :func:`_obstacle_sides` (the compiled one counts and finds the tops
+    in one pass).  Repeated scatter assignment, as in :func:`_under_obstacles`: ``top[cell] = v``
     keeps one writer per cell and the points still above it write again.
 
     Returns
@@ -170,10 +171,6 @@ def _cell_tops(flat: np.ndarray, inside: np.ndarray, values: np.ndarray, cells: 
     ndarray of float32, shape (cells,)
     """
     top = np.full(cells, -np.inf, dtype=np.float32)
-    kern = kernels(flat.size)
-    if kern is not None:
-        kern.cell_tops(flat, np.asarray(inside, dtype=bool), values, top)
-        return top
     sel = None if inside.all() else np.flatnonzero(inside)
     idx = np.asarray(flat if sel is None else flat[sel])
     v = np.asarray(values if sel is None else values[sel], dtype=np.float32)
@@ -186,7 +183,7 @@ def _cell_tops(flat: np.ndarray, inside: np.ndarray, values: np.ndarray, cells: 
 
 
 def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
-                    above_cloth: np.ndarray, off: np.ndarray, grid, step: float,
+                    above_cloth: np.ndarray, ground: np.ndarray, grid, step: float,
                     lift: float, climb: float) -> np.ndarray:
     """Ground points on the sloping side of an obstacle that the smoothed cloth climbed onto.
 
@@ -213,8 +210,8 @@ def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
         Height above the ground under the height band (the coarse pass).
     above_cloth : ndarray of float32, shape (N,)
         Height above the smoothed fine cloth.
-    off : ndarray of bool, shape (N,)
-        Off-ground points so far.
+    ground : ndarray of bool, shape (N,)
+        Ground points so far (the others are off-ground).
     grid : GridSpec
     step, lift, climb : float
         Metres.
@@ -226,8 +223,22 @@ def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
     from scipy import ndimage
 
     cells = grid.width * grid.height
+    kern = kernels(flat.size)
+    if kern is not None:
+        inside = np.asarray(inside, dtype=bool)
+        ground = np.asarray(ground, dtype=bool)
+        n = np.zeros(cells, dtype=np.uint32)
+        k = np.zeros(cells, dtype=np.uint32)
+        top = np.full(cells, -np.inf, dtype=np.float32)
+        kern.cell_counts_tops(flat, inside, ground, height, n, k, top, threads())
+        side = np.empty(cells, dtype=bool)
+        kern.side_cells(n, k, top, int(grid.width), int(grid.height), float(step), side)
+        del n, k, top
+        out = np.empty(flat.size, dtype=bool)
+        kern.side_points(flat, inside, ground, height, above_cloth, side, float(lift), float(climb), out)
+        return out
     counter = OccupancyCounter(grid)
-    counter.add_cells(flat, inside, off)
+    counter.add_cells(flat, inside, ~ground)
     n, k = counter._n, counter._k
     core = k >= n - k
     core &= n > 0
@@ -240,11 +251,18 @@ def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
         side = beside >= np.float32(step)
     side &= ~core
     del beside, top, core
-    out = side[flat]
-    out &= inside
-    out &= ~off
-    out &= height >= np.float32(lift)
-    out &= (height - above_cloth) >= np.float32(climb)
+    out = np.empty(flat.size, dtype=bool)
+
+    def work(s):
+        e = min(s + _CHUNK, flat.size)
+        o = np.take(side, flat[s:e], out=out[s:e])
+        o &= inside[s:e]
+        o &= ground[s:e]
+        h = height[s:e]
+        o &= h >= np.float32(lift)
+        o &= (h - above_cloth[s:e]) >= np.float32(climb)
+
+    _map_chunks(work, flat.size)
     return out
 
 
@@ -674,7 +692,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     # 4. counts and the posterior
     t0 = time.perf_counter()
     if sides:
-        ground_kept &= ~_obstacle_sides(flat, inside, h_kept, h_fine, ~ground_kept, grid,
+        ground_kept &= ~_obstacle_sides(flat, inside, h_kept, h_fine, ground_kept, grid,
                                         params.side_step, params.side_height, params.side_climb)
         del h_kept
         if not keep_heights:
