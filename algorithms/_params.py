@@ -296,7 +296,7 @@ def add_orchard_parameters(alg):
            alg.tr("Neighbourhood prior strength (points, with the refinement; 0 = off)"), 1.0,
            minimum=0.0, advanced=True)
     number(alg, "SIDE_STEP",
-           alg.tr("Obstacle sides: step above a neighbouring cell (m, with the refinement; 0 = off)"),
+           alg.tr("Obstacle sides: height step to a neighbouring obstacle (m, with the refinement; 0 = off)"),
            0.1, minimum=0.0, advanced=True)
 
 
@@ -313,7 +313,7 @@ def orchard_params_from(alg, parameters, context):
         prior=prior, alpha=alpha, beta=beta, refine=refine,
         detrend=alg.parameterAsBool(parameters, "DETREND", context) if refine else None,
         neighbourhood=alg.parameterAsDouble(parameters, "NEIGHBOURHOOD", context) if refine else None,
-        side_step=alg.parameterAsDouble(parameters, "SIDE_STEP", context),
+        **({"side_step": alg.parameterAsDouble(parameters, "SIDE_STEP", context)} if refine else {}),
         ground_method=ground_method(alg, parameters, context), **num)
 
 

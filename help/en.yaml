@@ -307,14 +307,15 @@ orchardmap: >-
   leaves dense ones (8 and more points per cell) practically unchanged. 0 is the method's per-cell
   prior.</dd><dt>Obstacle sides (SIDE_STEP; m, with the refinement, advanced, default 0.1, 0 = off)</dt><dd>The
   smoothed cloth that settles on tall grass also climbs the rounded sides of low bushes standing in
-  it, so a ring of cells around each such bush read driveable. A cell beside an obstacle cell (one
+  it, so a ring of cells around each such bush reads driveable. A cell beside an obstacle cell (one
   with at least half of its points off-ground) whose highest point stands this much or more above
   its own highest point lies on that obstacle's side: its points 0.15 m or more above the ground,
   where the smoothed cloth lies 0.3 m or more above the ground (it has climbed onto something),
   count as off-ground. Bare ground beside a bush, and the foot of tall bushes the cloth does not
   climb, are left alone. On the orchard family's validation scenes (docs/accuracy.md) it lifts the
   worst member, low bushes in tall grass, by 0.018-0.025 in min(precision, recall) at every density
-  (1500 points/m&sup2;: 0.882 to 0.907); no member's worst case falls by more than 0.002.</dd><dt>ROS free / occupied
+  (1500 points/m&sup2;: 0.882 to 0.907); at each scene's best threshold no member's worst case falls
+  by more than 0.002.</dd><dt>ROS free / occupied
   thresholds (FREE_THRESH, OCCUPIED_THRESH; advanced, defaults 0.196 / 0.65)</dt><dd>For the ROS map,
   as in grove:occupancygrid.</dd></dl><h3>Outputs</h3><ul><li><b>Occupancy map</b>: float32 GeoTIFF,
   band 1 = posterior mean E (0 driveable to 1 obstacle), nodata where no point fell, in the input's

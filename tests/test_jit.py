@@ -259,6 +259,24 @@ def test_obstacle_sides_are_the_numpy_ones(monkeypatch):
     a, b = _both(monkeypatch, lambda: _obstacle_sides(flat, inside, height, above, ~off, grid,
                                                        0.1, 0.15, 0.3))
     assert np.array_equal(a, b) and 0 < a.sum() < (~off).sum()
+    # a larger grid with empty cells and its edges, int64 cells, and NaN heights
+    big = GridSpec(0.0, 2.0, 0.05, 40, 40)
+    flat64 = (flat.astype(np.int64) * 7) % 1600
+    holes = height.copy()
+    holes[::101] = np.nan
+    a, b = _both(monkeypatch, lambda: _obstacle_sides(flat64, inside, holes, above, ~off, big,
+                                                       0.1, 0.15, 0.3))
+    assert np.array_equal(a, b) and a.sum() > 0 and not a[::101].any()
+    # the hand-made case of test_occupancy, both ways
+    hand = GridSpec(0.0, 0.15, 0.05, 5, 3)
+    f = np.array([6, 6, 5, 5, 5, 0, 7, 7, 2, 9, 5])
+    h = np.array([1.0, 0.9, 0.4, 0.1, 0.35, 0.95, 0.5, 0.6, 0.3, 0.3, 0.4], np.float32)
+    ab = np.array([0.5, 0.4, 0.05, -0.25, 0.15, 0.1, 0.1, 0.3, -0.2, -0.2, 0.05], np.float32)
+    g = ~np.array([1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0], bool)
+    ins = np.arange(11) != 10
+    a, b = _both(monkeypatch, lambda: _obstacle_sides(f, ins, h, ab, g, hand, 0.1, 0.15, 0.3))
+    assert a.tolist() == b.tolist() == [False, False, True, False, False, False, False, False,
+                                        True, False, False]
 
 
 def test_coordinates_are_bitwise_the_numpy_ones(monkeypatch):

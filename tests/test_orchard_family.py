@@ -179,9 +179,9 @@ def test_side_rule_on_low_bushes_in_tall_grass():
         ground[step] = res.ground
     print(f"\nlow_grassy seed 100, 1500/m^2: min(P, R) {scores[0.0]:.4f} without the side rule, "
           f"{scores[0.1]:.4f} with it")
-    assert scores[0.1] >= 0.915 and scores[0.1] >= scores[0.0] + 0.02
+    assert scores[0.1] >= 0.918 and scores[0.1] >= scores[0.0] + 0.025      # measured 0.922, +0.031
     turned = ground[0.0] & ~ground[0.1]
     assert not np.any(ground[0.1] & ~ground[0.0])          # the rule only adds off-ground points
     bush = np.count_nonzero(s.labels[turned] == 5) / np.count_nonzero(turned)
     print(f"{np.count_nonzero(turned)} points turned off-ground, {bush:.1%} of them bush")
-    assert bush >= 0.7
+    assert bush >= 0.75                                                    # measured 0.791

@@ -119,10 +119,8 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
     of the cell holds an obstacle at least ``gap`` high above it, so the
     point is no evidence that a robot can drive through the cell.
 
-    The per-cell maximum of ``z`` over the off-ground points is found by
-    repeated scatter assignment (``top[cell] = z`` keeps one of the writers;
-    the points still above it write again), which is much faster than
-    ``np.maximum.at`` on numpy < 1.25 and needs no sort.
+    The per-cell maximum of ``z`` over the off-ground points is
+    :func:`_cell_tops` (repeated scatter assignment, no sort).
 
     Returns
     -------
@@ -133,17 +131,7 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
         out = np.empty(flat.size, dtype=bool)
         kern.under_obstacles(flat, z, np.asarray(off, dtype=bool), int(cells), float(gap), out)
         return out
-    oi = np.flatnonzero(off)
-    top = np.full(cells, -np.inf, dtype=np.float32)
-    oc = flat[oi]
-    zo = z[oi].astype(np.float32)
-    del oi
-    while oc.size:
-        top[oc] = zo
-        bad = zo > top[oc]
-        oc = oc[bad]
-        zo = zo[bad]
-    del oc, zo
+    top = _cell_tops(flat, off, z, cells)
     n = flat.size
     out = np.empty(n, dtype=bool)
     g = np.float32(gap)
@@ -162,18 +150,31 @@ def _under_obstacles(flat: np.ndarray, z: np.ndarray, off: np.ndarray, cells: in
 def _cell_tops(flat: np.ndarray, inside: np.ndarray, values: np.ndarray, cells: int) -> np.ndarray:
     """Highest of ``values`` per flat cell index over the inside points (``-inf`` where none), float32.
 
-    The numpy path of :func:`_obstacle_sides` (the compiled one counts and finds the tops
-    in one pass).  Repeated scatter assignment, as in :func:`_under_obstacles`: ``top[cell] = v``
-    keeps one writer per cell and the points still above it write again.
+    Repeated scatter assignment: ``top[cell] = v`` keeps one writer per cell and the
+    points still above it write again (much faster than ``np.maximum.at`` on numpy < 1.25).
+    NaN values are left out, as the compiled kernels' ``v > top`` leaves them.
+
+    Parameters
+    ----------
+    flat : ndarray of int, shape (N,)
+        Flat cell index of every point.
+    inside : ndarray of bool, shape (N,)
+        The points to take (in the grid, or a selection such as the off-ground ones).
+    values : ndarray of float, shape (N,)
+    cells : int
 
     Returns
     -------
     ndarray of float32, shape (cells,)
     """
     top = np.full(cells, -np.inf, dtype=np.float32)
-    sel = None if inside.all() else np.flatnonzero(inside)
+    take = np.asarray(inside, dtype=bool)
+    sel = None if take.all() else np.flatnonzero(take)
     idx = np.asarray(flat if sel is None else flat[sel])
     v = np.asarray(values if sel is None else values[sel], dtype=np.float32)
+    number = ~np.isnan(v)
+    if not number.all():
+        idx, v = idx[number], v[number]
     while idx.size:
         top[idx] = v
         higher = v > top[idx]
@@ -453,9 +454,8 @@ class OrchardMapParams:
         for name in ("side_step", "side_height", "side_climb"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0):
-                raise InputError(
-                    f"The {name.replace('_', ' ')} must be 0 m or more (got {v}); a side step of 0 "
-                    "turns the side rule off.")
+                hint = "; a side step of 0 turns the side rule off" if name == "side_step" else ""
+                raise InputError(f"The {name.replace('_', ' ')} must be 0 m or more (got {v}){hint}.")
         if not (math.isfinite(self.fine_threshold) and self.fine_threshold > 0):
             raise InputError(f"The fine class threshold must be greater than 0 m (got {self.fine_threshold}).")
         if not (math.isfinite(self.cell_size) and self.cell_size > 0):
