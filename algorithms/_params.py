@@ -317,6 +317,35 @@ def orchard_params_from(alg, parameters, context):
         ground_method=ground_method(alg, parameters, context), **num)
 
 
+#: a smoothing window from this many metres is most likely a number of pixels from before
+#: SMOOTHING_SIZE became a length (11 px at 0.25 m = 2.75 m)
+WIDE_SMOOTHING = 8.0
+
+#: palm CHMs coarser than this were measured to lose palms (docs/accuracy.md, "CHM cell size")
+PALM_CELL = 0.3
+
+
+def check_smoothing(alg, feedback, pouring):
+    """Warn about a smoothing window wide enough to be an old number of pixels."""
+    w = float(pouring.smoothing_window)
+    if w >= WIDE_SMOOTHING:
+        alg.warn(feedback, alg.tr(
+            "SMOOTHING_SIZE is {0:g} m (sigma {1:.2f} m), wide enough to merge neighbouring crowns. "
+            "It is a length in metres since Grove 0.1.0, no longer a number of pixels: 11 px at "
+            "0.25 m are 2.75 m; 0 chooses it from the crowns.").format(w, w / 6))
+
+
+def check_palm_resolution(alg, feedback, params):
+    """Warn when the palm inventory's CHM is coarser than the cells its defaults were chosen on."""
+    if float(params.resolution) > PALM_CELL and params.pouring.automatic:
+        alg.warn(feedback, alg.tr(
+            "RESOLUTION is {0:g} m. The palm defaults were chosen on canopy height models of 0.25 m "
+            "cells; on coarser ones the crown spacing is estimated too small where crowns touch "
+            "(at 0.5 m the worst of 96 test plantations fell from 0.93 to 0.79 in mapping "
+            "accuracy). Keep 0.25 m unless the cloud is too sparse for it.").format(
+                float(params.resolution)))
+
+
 def palm_params_from(alg, parameters, context):
     """The PalmInventoryParams of grove:palminventory and grove:palminventorytiles."""
     from ..core import trees

@@ -18,6 +18,8 @@ from ._params import (
     add_ground_method,
     add_pouring_parameters,
     add_terrain_check,
+    check_palm_resolution,
+    check_smoothing,
     number,
     palm_params_from,
     raster_output,
@@ -102,8 +104,8 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
 
         inp = self.input_path(parameters, self.INPUT, context)
         params = palm_params_from(self, parameters, context)
-        self.check_smoothing(feedback, params.pouring)
-        self.check_palm_resolution(feedback, params)
+        check_smoothing(self, feedback, params.pouring)
+        check_palm_resolution(self, feedback, params)
         chm_path = raster_output(self, parameters, self.OUTPUT_CHM, context, [inp])
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         model = None

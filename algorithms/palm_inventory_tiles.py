@@ -16,6 +16,8 @@ from ._params import (
     add_ground_method,
     add_pouring_parameters,
     add_terrain_check,
+    check_palm_resolution,
+    check_smoothing,
     number,
     palm_params_from,
 )
@@ -89,8 +91,8 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
 
         inputs, folder, tile_size, buffer, cluster = tile_settings(self, parameters, context)
         params = palm_params_from(self, parameters, context)
-        self.check_smoothing(feedback, params.pouring)
-        self.check_palm_resolution(feedback, params)
+        check_smoothing(self, feedback, params.pouring)
+        check_palm_resolution(self, feedback, params)
         chm = raster_destination(self, parameters, self.OUTPUT_CHM, context)
         model = self.parameterAsFile(parameters, self.MODEL, context) or None
         if model:

@@ -11,7 +11,7 @@ from qgis.core import (
 from . import _compat
 from ._base import GroveAlgorithm
 from ._outputs import write_detection_outputs
-from ._params import add_pouring_parameters, check_distinct, pouring_params_from
+from ._params import add_pouring_parameters, check_distinct, check_smoothing, pouring_params_from
 
 
 class PouringTreesAlgorithm(GroveAlgorithm):
@@ -59,7 +59,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
                                           "layer, for example the output of 'Canopy height model'."))
         band = self.parameterAsInt(parameters, self.BAND, context) or 1
         params = pouring_params_from(self, parameters, context)
-        self.check_smoothing(feedback, params)
+        check_smoothing(self, feedback, params)
         path = layer.source().split("|")[0]
         seg_path = self.parameterAsOutputLayer(parameters, self.OUTPUT_SEGMENTS, context)
         if seg_path:
