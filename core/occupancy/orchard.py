@@ -527,8 +527,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
        ``max_height``;
     3. fine cloth simulation of the kept points (``fine_resolution``,
        ``fine_threshold``): ground / off-ground, by the paper's rule or by
-       Grove's two-cloth rule and column rule (``params.refine``, see
-       :class:`OrchardMapParams`);
+       Grove's two-cloth rule, side rule (:func:`_obstacle_sides`) and column
+       rule (``params.refine``, see :class:`OrchardMapParams`);
     4. counts per ``cell_size`` cell and the Beta posterior mean (see
        :mod:`~grove.core.occupancy.posterior` for the prior), with ``refine``
        under the neighbourhood prior (``params.neighbourhood_used``, carried
