@@ -293,7 +293,7 @@ def add_orchard_parameters(alg):
         "DETREND", alg.tr("Remove the site's mean tilt before the cloths (with the refinement)"),
         defaultValue=True)))
     number(alg, "NEIGHBOURHOOD",
-           alg.tr("Neighbourhood prior strength (points, with the refinement; 0 = off)"), 1.0,
+           alg.tr("Neighbourhood prior strength (points, with the refinement; 0 = off)"), 3.0,
            minimum=0.0, advanced=True)
     number(alg, "SIDE_STEP",
            alg.tr("Obstacle sides: height step to a neighbouring obstacle (m, with the refinement; 0 = off)"),

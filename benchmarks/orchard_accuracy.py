@@ -57,7 +57,8 @@ VARIANTS = {             # name -> (OrchardMapParams overrides, neighbourhood st
     "refine before": (dict(refine=True, detrend=False, column_gap=0.5, side_step=0.0,
                            ground_method="csf"), 0.0),
     "no sides": (dict(side_step=0.0), STRENGTH),       # the default before the side rule
-    "default": (dict(), STRENGTH),         # refine + nb + sides with the adaptive ground under the band
+    "nb 1": (dict(), STRENGTH),            # the side rule with the former neighbourhood strength
+    "default": (dict(), None),             # refine + sides + nb (its default strength), adaptive ground
 }
 THRESHOLDS = np.round(np.arange(0.0, 1.0001, 0.005), 3)     # grid for the fixed-threshold choice
 
@@ -131,7 +132,7 @@ def run_scene(core, member, seed, density, variants, extra=None):
         if key not in maps:
             params = core.OrchardMapParams(**dict(extra or {}, **kw))
             maps[key] = core.orchard_map(s.xyz - origin, origin, params).map
-        m = replace(maps[key], neighbourhood=strength)
+        m = maps[key] if strength is None else replace(maps[key], neighbourhood=strength)
         if truth is None or m.grid != grid:
             grid = m.grid
             truth = s.truth.bush_cells(grid, "touched")

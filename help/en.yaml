@@ -292,20 +292,21 @@ orchardmap: >-
   the paper's rule, cloths and prior, off-ground when |height above the plain fine cloth| &ge; the fine
   threshold; with GROUND_METHOD 0 exactly what the graphical model computes. On the orchard family of docs/accuracy.md the
   paper's rule falls to min(precision, recall) 0.33 in alleys of tall grass; with the refinement the worst
-  member scores 0.85-0.93.</dd><dt>Remove the site's mean tilt before the cloths (DETREND; with the
+  member scores 0.87-0.93.</dd><dt>Remove the site's mean tilt before the cloths (DETREND; with the
   refinement, advanced, default on)</dt><dd>A plane fitted through the low points of every 2 m column is
   subtracted before both cloth simulations and added back afterwards, so heights above the ground keep
   their meaning. A cloth dropped onto a 15-25 % slope hangs metres below the uphill part of the cloud and
   makes the ground there an obstacle; with the tilt removed, such slopes map as well as flat sites
   (min(P, R) 0.66-0.78 before, 0.97-0.99 after). Tilts under 2 % are left alone, so nearly flat sites get
   exactly the method's cloths. The log says when a tilt was removed.</dd><dt>Neighbourhood prior
-  strength (NEIGHBOURHOOD; points, with the refinement, advanced, default 1, 0 = off)</dt><dd>At 600
+  strength (NEIGHBOURHOOD; points, with the refinement, advanced, default 3, 0 = off)</dt><dd>At 600
   points/m&sup2; a 5 cm cell holds one or two points and says little by itself: a bush cell whose only
   point is a ground point seen through the foliage reads as free. With a strength s &gt; 0 each cell's prior
   is the posterior of its eight neighbours' pooled counts (m), weighing as s points: E = (s&middot;m + k) /
   (s + n). Cells without points stay unknown. It raises the worst case of sparse clouds by up to 0.06 and
-  leaves dense ones (8 and more points per cell) practically unchanged. 0 is the method's per-cell
-  prior.</dd><dt>Obstacle sides (SIDE_STEP; m, with the refinement, advanced, default 0.1, 0 = off)</dt><dd>The
+  leaves dense ones (8 and more points per cell) practically unchanged. 3 (before: 1) was chosen with the
+  side rule on the orchard family's tuning scenes; on its validation scenes it lifts the worst case at
+  600 points/m&sup2; from 0.868 to 0.885. 0 is the method's per-cell prior.</dd><dt>Obstacle sides (SIDE_STEP; m, with the refinement, advanced, default 0.1, 0 = off)</dt><dd>The
   smoothed cloth that settles on tall grass also climbs the rounded sides of low bushes standing in
   it, so a ring of cells around each such bush reads driveable. A cell beside an obstacle cell (one
   with at least half of its points off-ground) whose highest point stands this much or more above
@@ -724,7 +725,7 @@ orchardmaptiles: >-
   (default: data-driven), Alpha, Beta (advanced, manual prior, default 1)</dt><dd>As in grove:orchardmap;
   the data-driven prior is that of the whole area.</dd><dt>Grove refinement (advanced, default on), Remove
   the site's mean tilt (DETREND; advanced, default on), Neighbourhood prior strength (NEIGHBOURHOOD;
-  points, advanced, default 1), Obstacle sides (SIDE_STEP; m, advanced, default 0.1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
+  points, advanced, default 3), Obstacle sides (SIDE_STEP; m, advanced, default 0.1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
   buffer; the neighbourhood of a cell on a tile's edge includes the neighbouring tile's cells.</dd><dt>Tile size (TILE_SIZE; m, default 0 = automatic)</dt><dd>Snapped to a
   multiple of the cell size and of both cloth resolutions, so that the tiles' maps lie on one grid.
   0 chooses the largest tile whose buffered points and cells need about 2 GiB of memory; a tile size

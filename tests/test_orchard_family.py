@@ -117,7 +117,7 @@ def test_neighbourhood_map_and_params():
     with pytest.raises(core.InputError, match="greater than 0"):
         neighbourhood_posterior_mean(n, k, 0.5, 0.5, 0.0)
     p = core.OrchardMapParams()
-    assert p.neighbourhood_used == 1.0 and p.detrend_used
+    assert p.neighbourhood_used == 3.0 and p.detrend_used
     q = core.OrchardMapParams(refine=False)
     assert q.neighbourhood_used == 0.0 and not q.detrend_used
 
@@ -163,9 +163,9 @@ def test_side_rule_on_low_bushes_in_tall_grass():
     """Low bushes (0.8-1.1 m) in 0.45-0.6 m grass: the side rule gives back their rims.
 
     The family's worst member (``low_grassy``, seed 100, which no default was
-    chosen on) at 1500 points/m^2: min(P, R) at the best threshold 0.891
-    without the rule, 0.922 with it; the points it turns off-ground are
-    mostly the bushes' own.
+    chosen on) at 1500 points/m^2, under the default neighbourhood prior:
+    min(P, R) at the best threshold 0.896 without the rule, 0.928 with it;
+    the points it turns off-ground are mostly the bushes' own.
     """
     p = synthetic.orchard_family_member("low_grassy", 100, density=1500)
     s = synthetic.make_orchard(p, seed=100)
@@ -179,7 +179,7 @@ def test_side_rule_on_low_bushes_in_tall_grass():
         ground[step] = res.ground
     print(f"\nlow_grassy seed 100, 1500/m^2: min(P, R) {scores[0.0]:.4f} without the side rule, "
           f"{scores[0.1]:.4f} with it")
-    assert scores[0.1] >= 0.918 and scores[0.1] >= scores[0.0] + 0.025      # measured 0.922, +0.031
+    assert scores[0.1] >= 0.918 and scores[0.1] >= scores[0.0] + 0.025      # measured 0.928, +0.031
     turned = ground[0.0] & ~ground[0.1]
     assert not np.any(ground[0.1] & ~ground[0.0])          # the rule only adds off-ground points
     bush = np.count_nonzero(s.labels[turned] == 5) / np.count_nonzero(turned)

@@ -390,11 +390,14 @@ class OrchardMapParams:
         method's global prior for every cell).  With ``s > 0`` each cell's
         prior is the posterior of its 8 neighbours' pooled counts, weighing
         as ``s`` points (see :func:`neighbourhood_posterior_mean`).
-        ``None`` (default) is 1 with ``refine`` and 0 without.  On sparse
+        ``None`` (default) is 3 with ``refine`` and 0 without.  On sparse
         clouds (about 1.5 points per 5 cm cell, 600 points per m^2) it
         recovers much of the accuracy the per-cell counts lose; on dense
         ones (8 points per cell) a cell's own points outweigh it and the
-        map barely changes.
+        map barely changes.  With the side rule the worst tuning scene at
+        400 / 600 points/m^2 rose from 0.878 / 0.897 (strength 1) to
+        0.895 / 0.913 (3); beyond 3 it gained 0.002 per point while more
+        scenes lost, and 3000 points/m^2 lost.
     """
 
     coarse_scene: int = 1
@@ -429,9 +432,9 @@ class OrchardMapParams:
 
     @property
     def neighbourhood_used(self) -> float:
-        """The neighbourhood prior's strength (``neighbourhood``, or 1 / 0 with / without ``refine``)."""
+        """The neighbourhood prior's strength (``neighbourhood``, or 3 / 0 with / without ``refine``)."""
         if self.neighbourhood is None:
-            return 1.0 if self.refine else 0.0
+            return 3.0 if self.refine else 0.0
         return float(self.neighbourhood)
 
     def __post_init__(self):
