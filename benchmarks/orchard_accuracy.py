@@ -49,7 +49,7 @@ from dataclasses import replace
 import numpy as np
 
 STRENGTH = 1.0           # the neighbourhood prior's strength for the "on" variants (points)
-VARIANTS = {             # name -> (OrchardMapParams overrides, neighbourhood strength)
+VARIANTS = {             # name -> (OrchardMapParams overrides, neighbourhood strength; None = the default)
     "paper": (dict(refine=False, ground_method="csf"), 0.0),
     "paper + nb": (dict(refine=False, ground_method="csf"), STRENGTH),
     "refine": (dict(refine=True, ground_method="csf"), 0.0),
