@@ -552,14 +552,10 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
     n_kept = 0
     with atomic_output(out_path) as tmp:
         with open(tmp, "wb") as fh:
-            header = reader.header
-            from ..io.las import drop_copc_records, is_copc_record
+            from ..io.las import without_copc
 
-            if any(is_copc_record(v) for v in header.vlrs):
-                import copy
-
-                header = copy.deepcopy(header)         # a thinned COPC is a plain LAS/LAZ
-                drop_copc_records(header)
+            # a thinned COPC is a plain LAS/LAZ
+            header, evlrs = without_copc(reader.header, reader.evlrs)
             with laspy.LasWriter(fh, header=header, closefd=False, **wkw) as writer:
                 for start, pts, xyz in reader.chunks(mon.sub(0.75, 1.0)):
                     if keep is None:
@@ -569,7 +565,6 @@ def voxel_filter_file(in_path: str, out_path: str, voxel_size: float,
                     if len(idx):
                         writer.write_points(pts[idx])
                         n_kept += len(idx)
-                evlrs = [v for v in (reader.evlrs or []) if not is_copc_record(v)]
                 if evlrs and reader.header.version.minor >= 4:
                     writer.write_evlrs(vlr_list(evlrs))
         mon.check()

@@ -642,6 +642,20 @@ def drop_copc_records(header) -> None:
         header.vlrs = shim.vlr_list([v for v in header.vlrs if not is_copc_record(v)])
 
 
+def without_copc(header, evlrs=()):
+    """``(header, evlrs)`` of a plain LAS/LAZ written from a COPC file's header and EVLRs.
+
+    The header is copied only when it holds COPC records (the caller's is left alone);
+    ``evlrs`` comes back as a list without them.
+    """
+    if any(is_copc_record(v) for v in header.vlrs):
+        import copy
+
+        header = copy.deepcopy(header)
+        drop_copc_records(header)
+    return header, [v for v in (evlrs or []) if not is_copc_record(v)]
+
+
 def _write_las(las, fh, do_compress: bool, laz_backend=None, monitor=None) -> None:
     """``las.write(fh, do_compress, laz_backend)`` with a faster header update, cancellable.
 
