@@ -76,6 +76,38 @@ def test_cloth_surface_orientation_and_geometry():
     assert r.ground.mean() > 0.85          # all but the points the cloth bridges at the step
 
 
+def test_a_tile_lays_its_cloth_on_the_estates_lattice():
+    """``lattice``: the corner moves down onto the estate's nodes and the cloth starts at its height."""
+    xyz, _box = _ground_and_boxes(n=20_000)
+    res = 1.0
+    csf = core.CSF(cloth_resolution=res)
+    whole = _csf.simulate_cloth(xyz, csf)
+    lo = xyz.min(axis=0)
+    tile = xyz[(xyz[:, 0] > 17.3) & (xyz[:, 1] > 9.6)]
+    own = _csf.simulate_cloth(tile, csf)
+    assert own.x0 == tile[:, 0].min() - 2 * res                   # the official cloth: its own corner
+    laid = _csf.simulate_cloth(tile, csf, lattice=lo)
+    # on the whole cloud's lattice, less than one cell below the tile's own corner
+    for got, mine, base in ((laid.x0, own.x0, whole.x0), (laid.y0, own.y0, whole.y0)):
+        assert (got - base) / res == pytest.approx(round((got - base) / res), abs=1e-9)
+        assert mine - res < got <= mine
+    # shared nodes away from the tile's edge: closer to the whole cloud's cloth than the own cloth
+    ny, nx = laid.inverted.shape
+    px, py = np.meshgrid(laid.x0 + res * np.arange(8, nx - 8), laid.y0 + res * np.arange(8, ny - 8))
+    a = -laid.inverted[8:-8, 8:-8]
+    b = whole.surface().height_at(px, py)
+    c = own.surface().height_at(px, py)
+    # measured: mean 4e-5 m, max 0.008 m on the lattice; mean 0.024 m, max 0.11 m off it
+    assert np.abs(a - b).mean() < 1e-3 and np.abs(a - b).max() < 0.02
+    assert np.abs(c - b).mean() > 0.01
+    # a start far below (a gross outlier in the estate's header) is not taken: x, y only
+    deep = _csf.simulate_cloth(tile, csf, lattice=(lo[0], lo[1], tile[:, 2].min() - 500))
+    flat = _csf.simulate_cloth(tile, csf, lattice=lo[:2])
+    np.testing.assert_array_equal(deep.inverted, flat.inverted)
+    with pytest.raises(core.InputError, match="lattice must be finite"):
+        _csf.simulate_cloth(tile, csf, lattice=(np.nan, 0.0))
+
+
 def test_height_at_is_bilinear_and_nan_outside():
     ny, nx, res = 5, 7, 0.5
     jj, ii = np.mgrid[0:ny, 0:nx]

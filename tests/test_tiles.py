@@ -168,7 +168,9 @@ def test_ground_tiles_equal_the_single_cloud(scenes, client, tmp_path):
         seen += len(k)
         agree += int(np.count_nonzero(labels[pos] == tile.classification))
     assert seen == whole.n == result.points                  # every point once, none lost
-    assert agree / seen >= 0.998                            # measured 0.9982 (see the guide)
+    # measured 0.99998 (5 of 232,000 points): the tiles' cloths lie on the estate's lattice of
+    # nodes and start at its lowest point; 0.9999 without the lattice (23 points)
+    assert agree / seen >= 0.9999
     assert result.extra["ground"] + result.extra["offground"] + result.extra["excluded"] == seen
     values, gt, _wkt = read_raster(result.outputs["dtm"])
     assert gt[1] == csf.cloth_resolution and gt[0] % csf.cloth_resolution == 0
@@ -180,7 +182,9 @@ def test_ground_tiles_equal_the_single_cloud(scenes, client, tmp_path):
               & (gy >= s.y0) & (gy <= s.y0 + (s.shape[0] - 1) * s.resolution))
     ref = s.height_at(gx[inside], gy[inside]) + o[2]
     diff = np.abs(ref - values[inside])
-    assert np.mean(diff <= 0.05) >= 0.9 and np.quantile(diff, 0.99) < 0.5
+    # measured: 99.64 % of the cells within 0.01 m, 99.99 % within 0.05 m (max 0.052 m); without
+    # the lattice 87.9 % and 98.3 %
+    assert np.mean(diff <= 0.01) >= 0.995 and np.mean(diff <= 0.05) >= 0.999
 
 
 def test_copc_inputs_give_the_laz_inputs_result(scenes, client, tmp_path):
@@ -276,9 +280,10 @@ def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     assert prior.alpha == pytest.approx(single.map.prior.alpha, rel=0.01)
     assert prior.beta == pytest.approx(single.map.prior.beta, rel=0.01)
     share, cells = raster_agreement(single.map.mean(), single.map.grid, result.outputs["occupancy"], 0.01)
-    # measured 0.9948: the neighbourhood prior (default) spreads each cell where the
-    # tiles' cloths differ from the single run's to its 8 neighbours; 0.9989 without it
-    assert cells > 100_000 and share >= 0.99
+    # measured 0.9962 (0.9948 before the fine cloth lay on the estate's lattice): the fine cloth
+    # starts at the lowest kept point of each tile, which a tile cannot know of the whole, and the
+    # neighbourhood prior (default) spreads each cell where the cloths differ to its 8 neighbours
+    assert cells > 100_000 and share >= 0.995
     counts, _n = raster_agreement(single.map.n.astype(float), single.map.grid, result.outputs["counts"])
     assert counts >= 0.99
     assert result.extra["cells"] == pytest.approx(int(np.count_nonzero(single.map.n)), rel=0.005)
@@ -319,7 +324,7 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     crowns = np.concatenate([b.crowns for b in batches])
     assert crowns.shape[1:] == (params.pouring.n_rays, 2)
     share, cells = raster_agreement(single.chm.chm, single.chm.grid, result.outputs["chm"], 0.02)
-    assert cells > 200_000 and share >= 0.998                       # measured 0.9989
+    assert cells > 200_000 and share >= 0.9995       # measured 0.99989, every one of them bit-identical
 
 
 # -- resuming, failures, cancel, memory --------------------------------------------------------

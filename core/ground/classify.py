@@ -19,7 +19,7 @@ GROUND_ALGORITHMS = (csf.CSF, adaptive.AdaptiveGround)
 
 
 def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_cancelled=None,
-                    height_dtype=np.float64, origin=(0.0, 0.0)):
+                    height_dtype=np.float64, origin=(0.0, 0.0), lattice=None):
     """Ground points and signed heights above the ground surface, by ``algorithm``.
 
     Parameters
@@ -35,6 +35,10 @@ def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_canc
         The x, y origin of ``xyz`` (metres): the adaptive filter's cells are
         laid out in absolute coordinates (the cloth, as the official CSF,
         starts at the cloud's corner).
+    lattice : (x, y) or (x, y, z), optional
+        CSF only: the corner of the larger cloud that ``xyz`` is a tile of,
+        in the coordinates of ``xyz`` (see
+        :func:`~grove.core.ground.csf.simulate_cloth`).
 
     Returns
     -------
@@ -43,7 +47,7 @@ def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_canc
     """
     if isinstance(algorithm, csf.CSF):
         return csf.classify_ground(xyz, algorithm, progress=progress, is_cancelled=is_cancelled,
-                                   height_dtype=height_dtype)
+                                   height_dtype=height_dtype, lattice=lattice)
     if isinstance(algorithm, adaptive.AdaptiveGround):
         return adaptive.classify_ground_adaptive(xyz, algorithm, progress=progress,
                                                  is_cancelled=is_cancelled, height_dtype=height_dtype,

@@ -82,7 +82,7 @@ class CloudGround:
 
 
 def classify_cloud(cloud: PointCloud, algorithm: CSF = CSF(), progress=None,
-                   is_cancelled=None) -> CloudGround:
+                   is_cancelled=None, anchor=None) -> CloudGround:
     """Classify the ground of ``cloud`` in place (classes 2 / 1 and ``HeightAboveGround``).
 
     Parameters
@@ -94,6 +94,13 @@ def classify_cloud(cloud: PointCloud, algorithm: CSF = CSF(), progress=None,
     algorithm : CSF or AdaptiveGround
         The ground algorithm and its parameters (metres).
     progress, is_cancelled : callable, optional
+    anchor : sequence of 3 floats, optional
+        The smallest x, y, z (metres, absolute) of the estate that
+        ``cloud`` is a tile of: the cloth is laid on that estate's lattice
+        and starts where one run over the estate would start it, so that
+        neighbouring tiles agree (see
+        :func:`~grove.core.ground.csf.simulate_cloth`).  The adaptive
+        filter's cells are in absolute coordinates anyway.
 
     Returns
     -------
@@ -115,8 +122,9 @@ def classify_cloud(cloud: PointCloud, algorithm: CSF = CSF(), progress=None,
     xyz, origin = cloud.xyz_metres()
     every = bool(included.all())
     sub = xyz if every else xyz[included]
+    lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
     result = classify_ground(sub, algorithm, progress=progress, is_cancelled=is_cancelled,
-                             height_dtype=np.float32, origin=origin)
+                             height_dtype=np.float32, origin=origin, lattice=lattice)
     if every:
         height = result.height
         ground = result.ground

@@ -363,6 +363,25 @@ def _cloth_geometry(mn, mx, res):
     return ox, oy, nx, ny
 
 
+#: the lattice's start height is used only this far (m) below the cloud's own lowest point:
+#: the cloth falls in 250 iterations from 500 m and does not settle in 500 from 2000 m (a
+#: gross outlier's height in the estate's header); lower, the tile starts at its own point
+_LATTICE_MAX_DROP = 200.0
+
+
+def _on_lattice(mn, lattice, res):
+    """``mn`` moved down onto the lattice of cloth nodes through ``lattice`` (x, y[, z])."""
+    lat = [float(v) for v in lattice]
+    if len(lat) not in (2, 3) or not all(map(math.isfinite, lat)):
+        raise InputError(f"The cloth's lattice must be finite (x, y) or (x, y, z) (got {lattice}).")
+    out = np.array(mn, dtype=np.float64)
+    for i in (0, 1):
+        out[i] = min(out[i], lat[i] + math.floor((out[i] - lat[i]) / res + 1e-9) * res)
+    if len(lat) == 3 and out[2] - _LATTICE_MAX_DROP <= lat[2] < out[2]:
+        out[2] = lat[2]
+    return out
+
+
 def estimate_cloth_memory(xyz_min: Sequence[float], xyz_max: Sequence[float],
                           resolution: float) -> int:
     """Bytes the cloth of a cloud with this bounding box needs.
@@ -981,7 +1000,7 @@ class Cloth:
 
 
 def simulate_cloth(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None, is_cancelled=None,
-                   bounds=None) -> Cloth:
+                   bounds=None, lattice=None) -> Cloth:
     """Steps 1-3 of CSF: the cloth over ``xyz``, rasterised and simulated.
 
     Parameters
@@ -992,6 +1011,15 @@ def simulate_cloth(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None, is_ca
     progress, is_cancelled : callable, optional
     bounds : (ndarray (3,), ndarray (3,)), optional
         ``(xyz.min(axis=0), xyz.max(axis=0))`` when the caller has them.
+    lattice : sequence of float, (x, y) or (x, y, z), optional
+        The smallest coordinates of a larger cloud that ``xyz`` was cut
+        from (a tile of an estate), in the coordinates of ``xyz``.  The
+        cloth's corner moves down onto that cloud's lattice of cloth nodes
+        (by less than one cell) and, with z, the cloth starts where that
+        cloud's would (if that is at most 200 m below the points' own
+        lowest): so neighbouring tiles lay their cloths on the nodes of
+        one run over the whole.  Default: the official CSF's cloth, on
+        the points' own corner.
 
     Returns
     -------
@@ -1015,6 +1043,8 @@ def simulate_cloth(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None, is_ca
             or (mx[0] == mn[0] and mx[1] == mn[1]):
         mn, mx = _bounds(xyz)           # raises the cloth simulation's own message
     res = algorithm.cloth_resolution
+    if lattice is not None:
+        mn = _on_lattice(mn, lattice, res)
     _check_memory(mn, mx, res, algorithm.memory_budget)
     ox, oy, nx, ny = _cloth_geometry(mn, mx, res)
     mon.report(0.0)
@@ -1150,7 +1180,7 @@ def _node_keys(xyz, ox, oy, res, nx, ny) -> np.ndarray:
 
 
 def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
-                    is_cancelled=None, height_dtype=np.float64) -> GroundResult:
+                    is_cancelled=None, height_dtype=np.float64, lattice=None) -> GroundResult:
     """Classify ground points with the Cloth Simulation Filter.
 
     :func:`simulate_cloth`, :func:`smooth_cloth` when
@@ -1170,6 +1200,9 @@ def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
         Type of :attr:`GroundResult.height`.  The heights are computed in
         float64 either way; ``np.float32`` stores them as a LAS extra
         dimension does, in half the memory.
+    lattice : (x, y) or (x, y, z), optional
+        The corner of the larger cloud that ``xyz`` is a tile of (see
+        :func:`simulate_cloth`).
 
     Returns
     -------
@@ -1197,7 +1230,7 @@ def classify_ground(xyz: np.ndarray, algorithm: CSF = CSF(), progress=None,
     (True, False)
     """
     mon = as_monitor(progress, is_cancelled)
-    cloth = simulate_cloth(xyz, algorithm, mon.sub(0.0, 0.85))
+    cloth = simulate_cloth(xyz, algorithm, mon.sub(0.0, 0.85), lattice=lattice)
     if algorithm.slope_smoothing:
         mon.check()
         cloth = smooth_cloth(cloth)

@@ -58,7 +58,7 @@ def _map_chunks(func, n: int):
     return map_blocks(func, n, _CHUNK)
 
 
-def _cloth_pass(xyz: np.ndarray, csf, mon, smoothed: bool = False, bounds=None):
+def _cloth_pass(xyz: np.ndarray, csf, mon, smoothed: bool = False, bounds=None, lattice=None):
     """Heights of the points above a simulated cloth (and above its slope-smoothed copy).
 
     One :func:`~grove.core.ground.csf.simulate_cloth`; with ``smoothed`` the
@@ -70,7 +70,7 @@ def _cloth_pass(xyz: np.ndarray, csf, mon, smoothed: bool = False, bounds=None):
     h_smooth : ndarray of float32, shape (N,), or None
     plain, smooth : ClothSurface (``smooth`` None unless ``smoothed``)
     """
-    cloth = _csf.simulate_cloth(xyz, csf, mon.sub(0.0, 0.6), bounds=bounds)
+    cloth = _csf.simulate_cloth(xyz, csf, mon.sub(0.0, 0.6), bounds=bounds, lattice=lattice)
     if not smoothed:
         _g, h = _csf.cloth_heights(xyz, cloth, csf.class_threshold, mon.sub(0.6, 1.0),
                                    dtype=np.float32)
@@ -518,7 +518,8 @@ class OrchardMapResult:
 def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapParams = OrchardMapParams(),
                 ignore: Optional[np.ndarray] = None, crs: Optional[str] = None,
                 keep_heights: bool = False, budget: int = DEFAULT_GRID_BUDGET,
-                consume: bool = False, progress=None, is_cancelled=None) -> OrchardMapResult:
+                consume: bool = False, progress=None, is_cancelled=None,
+                lattice: Optional[Sequence[float]] = None) -> OrchardMapResult:
     """The orchard-map recipe on a cloud held in memory.
 
     0. with ``refine`` (``params.detrend_used``): the cloud's mean tilt
@@ -563,6 +564,12 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         instead of copied, which saves one copy of the cloud: 2.4 GB at 100
         million points).  The caller must not use ``xyz`` afterwards.
     progress, is_cancelled : callable, optional
+    lattice : (x, y), optional
+        Absolute coordinates (metres) of the corner of the estate that
+        ``xyz`` is a tile of: the cloths' nodes are laid on the estate's
+        lattice (see :func:`~grove.core.ground.csf.simulate_cloth`), so
+        that the tiles' cloths share their nodes.  Default: each cloth on
+        the points' own corner, as the official CSF.
 
     Returns
     -------
@@ -600,6 +607,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     lo, hi = bbox(pts) if any_ignored else box_all
     occupancy_grid_spec(lo[0] + origin[0], lo[1] + origin[1], hi[0] + origin[0], hi[1] + origin[1],
                         params.cell_size, budget)
+    rel = None if lattice is None else (float(lattice[0]) - origin[0], float(lattice[1]) - origin[1])
     plane = None
     if params.detrend_used:
         pa, pb, _pc = ground_plane(pts, bounds=(lo, hi))
@@ -622,7 +630,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                                      class_threshold=0.5, iterations=params.iterations,
                                      time_step=params.time_step)
         h_coarse, _none, coarse_cloth, _none = _cloth_pass(pts, coarse, mon.sub(0.0, 0.42),
-                                                           bounds=(lo, hi))
+                                                           bounds=(lo, hi), lattice=rel)
     timings["coarse"] = time.perf_counter() - t0
 
     # 2. height filter
@@ -669,14 +677,15 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     try:
         if params.refine:
             h_plain, h_fine, _plain_cloth, fine_cloth = _cloth_pass(kept_pts, fine, mon.sub(0.42, 0.92),
-                                                                    smoothed=True, bounds=kb)
+                                                                    smoothed=True, bounds=kb, lattice=rel)
             off = h_fine >= t
             off |= h_plain >= np.float32(params.vote_threshold)
             del h_plain, _plain_cloth
             ground_kept = ~off
             del off
         else:
-            h_fine, _none, fine_cloth, _none = _cloth_pass(kept_pts, fine, mon.sub(0.42, 0.92), bounds=kb)
+            h_fine, _none, fine_cloth, _none = _cloth_pass(kept_pts, fine, mon.sub(0.42, 0.92), bounds=kb,
+                                                           lattice=rel)
             ground_kept = np.abs(h_fine) < t
     finally:
         pool.shutdown(wait=True)

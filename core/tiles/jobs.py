@@ -27,7 +27,7 @@ import hashlib
 import json
 import os
 from dataclasses import asdict, dataclass, is_dataclass
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -142,6 +142,8 @@ class _Job:
     signature: str
     #: metres per horizontal / vertical CRS unit (1 for metric CRSs)
     horizontal: float = 1.0
+    #: the estate's smallest x, y, z in metres: the tiles' cloths lie on one lattice
+    anchor: Optional[Tuple[float, float, float]] = None
 
     kind = ""
 
@@ -186,7 +188,7 @@ class GroundJob(_Job):
         del xyz
         if not keep.any():               # points in the buffer only: nothing of this tile's own
             return summary
-        done = classify_cloud(cloud, self.csf)
+        done = classify_cloud(cloud, self.csf, anchor=self.anchor)
         paths = self.paths
         n = int(np.count_nonzero(keep))
         summary.update(points=n, ground=int(np.count_nonzero(done.ground & keep)),
@@ -243,7 +245,8 @@ class OrchardJob(_Job):
             _save_npz(self.paths["counts_npz"], n=zeros, k=zeros,
                       grid=np.array([grid.xmin, grid.ymax, grid.cell, grid.width, grid.height]))
             return summary
-        result = orchard_map(xyz, origin, self.params, ignore=ignore, crs=crs, consume=True)
+        result = orchard_map(xyz, origin, self.params, ignore=ignore, crs=crs, consume=True,
+                             lattice=None if self.anchor is None else self.anchor[:2])
         del xyz
         # the core's cells and a ring of one cell around them, from the buffer: the
         # neighbourhood prior of a cell on the core's edge needs its neighbours' counts
@@ -297,7 +300,7 @@ class PalmJob(_Job):
             from ..classify import load_model
 
             model = load_model(self.model_path)
-        result = palm_inventory_cloud(cloud, self.params, model=model)
+        result = palm_inventory_cloud(cloud, self.params, model=model, anchor=self.anchor)
         del cloud
         det = result.trees
         own = _core_mask(det.x, det.y, self.core_crs)

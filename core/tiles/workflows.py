@@ -16,6 +16,8 @@ import os
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
+import numpy as np
+
 from ..errors import InputError, MemoryBudgetError
 from ..io.crs import units as crs_units
 from ..io.las import atomic_output
@@ -196,6 +198,11 @@ def _check_folder(folder: str) -> str:
     return folder
 
 
+#: in every run's signature: a folder that older tiles' code began is started afresh, not
+#: completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21)
+_METHOD = 2
+
+
 def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, quantum_cells,
              params_sig, mon):
     """Catalog, units, tiling and the run signature (nothing written but the folder)."""
@@ -214,8 +221,14 @@ def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, q
     tiles = make_tiles(catalog, tiling, f)
     if not tiles:
         raise InputError("The inputs hold no points inside any tile. Check the files' headers.")
-    sig = signature_of(kind, params_sig, tiling, [c.token for c in catalog.files])
+    sig = signature_of(kind, params_sig, tiling, [c.token for c in catalog.files], _METHOD)
     return folder, catalog, units, tiling, tiles, sig
+
+
+def _anchor(catalog, units):
+    """The estate's smallest x, y, z in metres (from the headers): every tile's cloth lies on
+    the lattice of cloth nodes of one run over the estate, and starts at its height."""
+    return tuple(float(v) for v in units.to_metres(np.array(catalog.mins, dtype=np.float64)))
 
 
 def _check_memory(kind, tiles, tiling, limit, cells):
@@ -322,7 +335,8 @@ def ground_tiles(inputs, folder: str, csf=None, tile_size: float = 0.0,
         "ground", inputs, folder, tile_size, buffer, 0.0, res, (res,), csf, mon.sub(0.0, 0.02))
     _manifest_check(folder, "ground", sig)
     jobs = [GroundJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(dtm)),
-                      horizontal=units.horizontal, csf=csf, dtm=bool(dtm)) for t in tiles]
+                      horizontal=units.horizontal, anchor=_anchor(catalog, units), csf=csf,
+                      dtm=bool(dtm)) for t in tiles]
     paths = [c.path for c in catalog.files] + [folder]
 
     def after(client, result, sub):
@@ -386,7 +400,8 @@ def orchard_map_tiles(inputs, folder: str, params=None, tile_size: float = 0.0,
         cells, params, mon.sub(0.0, 0.02))
     _manifest_check(folder, "orchard", sig)
     jobs = [OrchardJob(tile=t, folder=folder, signature=signature_of(sig, t.name),
-                       horizontal=units.horizontal, params=params) for t in tiles]
+                       horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params)
+            for t in tiles]
     paths = [c.path for c in catalog.files] + [folder]
 
     def after(client, result, sub):
@@ -509,8 +524,8 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
             fields = kept.get("crown_scale")
         else:
             job = PalmJob(tile=fullest, folder=folder, signature=signature_of(sig, fullest.name, bool(chm)),
-                          horizontal=units.horizontal, params=params, model_path=model_path,
-                          chm=bool(chm))
+                          horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
+                          model_path=model_path, chm=bool(chm))
             results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
                                         mon.sub(0.0, 0.1))
             summary = results.get(fullest.name)
@@ -534,7 +549,8 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                     + ("kept from the first run" if kept is not None else
                        f"estimated on tile {fullest.name}") + "), used by every tile")
     jobs = [PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
-                    horizontal=units.horizontal, params=params, model_path=model_path, chm=bool(chm))
+                    horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
+                    model_path=model_path, chm=bool(chm))
             for t in tiles if t.name not in first]
     paths = [c.path for c in catalog.files] + [folder] + ([model_path] if model_path else [])
 

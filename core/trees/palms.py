@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Callable, Optional, Tuple
+from typing import Callable, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -329,7 +329,8 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
                    params: PalmInventoryParams = PalmInventoryParams(),
                    origin=(0.0, 0.0, 0.0), model=None, progress=None, is_cancelled=None,
                    on_step: Optional[Callable[[str], None]] = None,
-                   withheld: Optional[np.ndarray] = None) -> PalmInventoryResult:
+                   withheld: Optional[np.ndarray] = None,
+                   anchor: Optional[Sequence[float]] = None) -> PalmInventoryResult:
     """Palms (positions, heights, crowns) from a UAV point cloud.
 
     Parameters
@@ -347,6 +348,10 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
         Called with the name of each step as it starts.
     withheld : ndarray of bool, shape ``(N,)``, optional
         Points left out before anything else (the LAS withheld flag).
+    anchor : sequence of 3 floats, optional
+        The smallest x, y, z (metres, absolute) of the estate that the
+        cloud is a tile of: a cloth simulation lays its cloth on the
+        estate's lattice (see :func:`grove.core.ground.classify_cloud`).
 
     Returns
     -------
@@ -432,8 +437,9 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
             raise InputError.of("all_noise")
         check = params.terrain_check and isinstance(algorithm, CSF)
         pts = xyz[inc] if not inc.all() else xyz
+        lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
         gres = classify_ground(pts, algorithm, progress=mon.sub(0.08, 0.48 if check else 0.55),
-                               is_cancelled=is_cancelled, origin=origin)
+                               is_cancelled=is_cancelled, origin=origin, lattice=lattice)
         cloth = np.asarray(gres.ground, dtype=bool)
         labels = cls.copy()
         labels[inc] = np.where(cloth, ground_codes[0], OFF_GROUND)
@@ -539,7 +545,8 @@ def _drop_trees(trees: TreeDetection, keep: np.ndarray) -> TreeDetection:
 
 def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmInventoryParams(),
                          model=None, progress=None, is_cancelled=None,
-                         on_step: Optional[Callable[[str], None]] = None) -> PalmInventoryResult:
+                         on_step: Optional[Callable[[str], None]] = None,
+                         anchor: Optional[Sequence[float]] = None) -> PalmInventoryResult:
     """:func:`palm_inventory` of a whole cloud, its trees and CHM in the units of its CRS.
 
     Withheld points are left out before anything else.  The chain runs
@@ -551,7 +558,7 @@ def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmIn
     xyz, origin = cloud.xyz_metres()
     result = palm_inventory(xyz, cloud.classification, params, origin=origin, model=model,
                             progress=progress, is_cancelled=is_cancelled, on_step=on_step,
-                            withheld=cloud.withheld)
+                            withheld=cloud.withheld, anchor=anchor)
     if units.metric:
         return result
     return replace(result, trees=result.trees.in_crs(units), chm=result.chm.in_crs(units),
