@@ -758,7 +758,8 @@ palminventorytiles: >-
   window (m, default 0 = automatic), Minimum tree height (m, default 3.5), Voxel size (m, default 0.1; 0
   = off)</dt><dd>As in grove:palminventory. With automatic values the crown scale (the crown spacing and
   how it grows with the palm height) is estimated once, on the tile with the most points, before the
-  other tiles, and every tile uses it: the smoothing and the windows are then the same on both sides
+  other tiles' palms (the other workers compute those tiles' canopy height models meanwhile), and
+  every tile uses it: the smoothing and the windows are then the same on both sides
   of every seam. The log gives the spacing. An estate whose blocks differ much in age is better run
   block by block.</dd><dt>Ground (GROUND_METHOD, default 0 = cloth simulation), Check the cloth's
   terrain for the heights (TERRAIN_CHECK; advanced, default on)</dt><dd>As in grove:palminventory, for

@@ -1,5 +1,6 @@
 """grove:palminventory (ground -> canopy height -> pouring) and its graphical model."""
 
+import dataclasses
 import os
 
 import numpy as np
@@ -74,6 +75,29 @@ def test_core_chain_steps_and_voxel_filter(plantation):
     m = core.match_trees(np.column_stack([res0.trees.x, res0.trees.y]),
                          np.column_stack([res.trees.x, res.trees.y]), 1.0)
     assert m.mapping_accuracy > 0.95
+
+
+def test_the_chain_in_two_steps_is_the_chain(plantation):
+    """palm_trees(palm_canopy(...)) is palm_inventory, bit for bit (the tiles run it apart)."""
+    from grove.core import trees
+
+    s = plantation["scene"]
+    xyz, none = s.xyz - s.origin, np.zeros(len(s.xyz), np.uint8)      # unclassified: the terrain check
+    p = core.PalmInventoryParams()
+    one = core.palm_inventory(xyz, none, p, origin=s.origin)
+    canopy = trees.palm_canopy(xyz, none, p, origin=s.origin)
+    assert canopy.terrain_check and canopy.checked is not None and canopy.ground_source == "csf"
+    assert (canopy.n_input, canopy.n_used) == (one.n_input, one.n_used)
+    two = trees.palm_trees(canopy, p)
+    assert len(two.trees) == len(one.trees) > 20
+    for name in ("x", "y", "height", "crown_area"):
+        np.testing.assert_array_equal(getattr(two.trees, name), getattr(one.trees, name))
+    np.testing.assert_array_equal(two.chm.chm, one.chm.chm)
+    assert two.terrain_checked == one.terrain_checked and two.terrain_dropped == one.terrain_dropped
+    # the estate's scale handed in (as to a tile) is the scale the tile would have found itself
+    fixed = dataclasses.replace(p, pouring=dataclasses.replace(p.pouring, crown_scale=one.trees.crown_scale))
+    three = trees.palm_trees(canopy, fixed)
+    np.testing.assert_array_equal(three.trees.x, one.trees.x)
 
 
 @pytest.mark.parametrize("method, source", [(None, "csf"), (1, "adaptive")])

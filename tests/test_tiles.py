@@ -304,6 +304,12 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     setters = [s for s in result.summaries.values() if s.get("crown_scale")]
     assert len(setters) == len(result.tiles)
     assert all(s["crown_scale"]["spacing"] == scale.spacing for s in setters)
+    # meanwhile the other worker computed the canopies of the next two fullest tiles, which their
+    # jobs used (and removed) once the scale was known
+    ahead = sorted(n for n, s in result.summaries.items() if s.get("canopy_kept"))
+    order = [n for n in sorted(result.tiles, key=lambda n: -result.summaries[n]["read"])]
+    assert len(ahead) == 2 and set(ahead) <= set(order[1:4])
+    assert not os.listdir(os.path.join(result.folder, ".grove-tiles", "canopy"))
     whole = read_cloud(scenes["palm_whole"])
     free = trees.palm_inventory_cloud(whole, params).trees
     assert scale.spacing == pytest.approx(free.crown_scale.spacing, rel=0.1)
@@ -480,6 +486,34 @@ def test_cancel_stops_the_run_and_keeps_finished_tiles(scenes, client, tmp_path)
     assert time.perf_counter() - t0 < 60
     # the futures were cancelled: the cluster is free for the next run at once
     assert client.submit(sum, [1, 2], pure=False).result(timeout=30) == 3
+
+
+def test_cancel_while_the_fullest_palm_tile_sets_the_scale(scenes, client, palm_run, tmp_path):
+    """Cancel while the fullest tile runs and the other worker computes canopies ahead: the run
+    stops, the cluster is free, and a rerun in the same folder gives the module run's palms."""
+    from grove.core import CancelledError, trees
+    from grove.core.tiles import iter_trees, palm_inventory_tiles
+
+    calls = []
+
+    def cancelled():
+        calls.append(1)
+        return len(calls) > 3
+
+    folder = str(tmp_path / "out")
+    t0 = time.perf_counter()
+    with pytest.raises(CancelledError):
+        palm_inventory_tiles(scenes["palm"], folder, trees.PalmInventoryParams(), tile_size=60,
+                             buffer=30, client=client, chm=str(tmp_path / "chm.vrt"),
+                             is_cancelled=cancelled)
+    assert time.perf_counter() - t0 < 60
+    assert client.submit(sum, [1, 2], pure=False).result(timeout=60) == 3
+    again = palm_inventory_tiles(scenes["palm"], folder, trees.PalmInventoryParams(), tile_size=60,
+                                 buffer=30, client=client, chm=str(tmp_path / "chm.vrt"))
+    assert again.extra["trees"] == palm_run.extra["trees"]
+    xy = [np.concatenate([(b.x, b.y)[i] for b in iter_trees(r.folder, r.tiles)]) for r in (again, palm_run)
+          for i in (0, 1)]
+    assert np.array_equal(xy[0], xy[2]) and np.array_equal(xy[1], xy[3])
 
 
 def test_a_tile_too_large_for_the_workers_is_refused_before_work(scenes, tmp_path):

@@ -37,7 +37,7 @@ from ..io.raster import GridSpec
 from .reading import ALL, COORDINATES, read_box
 from .tiling import Tile
 
-__all__ = ["GroundJob", "OrchardJob", "PalmJob", "run_job", "done_summary", "finish_occupancy",
+__all__ = ["GroundJob", "OrchardJob", "PalmJob", "run_job", "run_canopy", "done_summary", "finish_occupancy",
            "MARKERS", "signature_of", "tile_paths", "core_grid"]
 
 #: the folder of the markers and block indexes, inside the output folder
@@ -270,38 +270,130 @@ class OrchardJob(_Job):
 
 @dataclass(frozen=True)
 class PalmJob(_Job):
-    """The palm inventory of one tile (:func:`grove.core.trees.palm_inventory_cloud`)."""
+    """The palm inventory of one tile (:func:`grove.core.trees.palm_inventory_cloud`).
+
+    In two steps that can run apart: :meth:`canopy` (read, voxel filter,
+    ground, canopy height model; :func:`~grove.core.trees.palm_canopy_cloud`)
+    and the trees on it (:func:`~grove.core.trees.palm_trees`).  The
+    canopies of some tiles are computed (:func:`run_canopy`) while the
+    fullest tile sets the estate's crown scale, and kept in the folder
+    until their tile's trees are found.
+    """
 
     params: object = None
     model_path: Optional[str] = None
     chm: bool = False
     kind = "palm"
 
-    def run(self) -> dict:
-        from ..io.raster import HEIGHT_NODATA, write_height_raster
-        from ..trees import palm_inventory_cloud
+    @property
+    def canopy_path(self) -> str:
+        return os.path.join(self.folder, MARKERS, "canopy", f"{self.tile.name}.npz")
+
+    def canopy(self):
+        """``(canopy, info)``: the tile's PalmCanopy (None without points in its core) and
+        ``info`` = points, read, crs."""
+        from ..trees import palm_canopy_cloud
 
         cloud = self.read(COORDINATES)
-        summary = {"points": 0, "trees": 0, "read": 0, "ground_source": ""}
+        info = {"points": 0, "read": 0, "crs": None}
         if cloud is not None:
             xy = cloud.xyz(local=False)
-            summary["points"] = int(np.count_nonzero(_core_mask(xy[:, 0], xy[:, 1], self.core_crs)))
+            info["points"] = int(np.count_nonzero(_core_mask(xy[:, 0], xy[:, 1], self.core_crs)))
+            info.update(read=cloud.n, crs=cloud.crs)
             del xy
-        if cloud is None or summary["points"] == 0:
-            empty = np.zeros(0)
-            _save_npz(self.paths["trees"], x=empty, y=empty, height=empty, crown_area=empty,
-                      crown_diameter=empty, crowns=np.zeros((0, self.params.pouring.n_rays, 2)),
-                      corrected=np.zeros(0, np.int32), local_id=np.zeros(0, np.int32))
-            return summary
-        summary["read"] = cloud.n
-        crs = cloud.crs
+        if cloud is None or info["points"] == 0:
+            return None, info
         model = None
         if self.model_path:
             from ..classify import load_model
 
             model = load_model(self.model_path)
-        result = palm_inventory_cloud(cloud, self.params, model=model, anchor=self.anchor)
-        del cloud
+        return palm_canopy_cloud(cloud, self.params, model=model, anchor=self.anchor), info
+
+    def save_canopy(self) -> dict:
+        """Compute the canopy and keep it in the folder for :meth:`run`; its info."""
+        canopy, info = self.canopy()
+        if canopy is None:
+            return dict(info, crs=None, canopy=False)
+        # the job's signature holds the run's parameters but not the crown scale, which the
+        # canopy does not depend on
+        arrays = {"signature": np.array(self.signature), "crs": np.array(info["crs"] or ""),
+                  "info": np.array(json.dumps({k: info[k] for k in ("points", "read")})),
+                  "meta": np.array(json.dumps({
+                      "terrain_check": bool(canopy.terrain_check), "ground_source": canopy.ground_source,
+                      "n_input": int(canopy.n_input), "n_used": int(canopy.n_used),
+                      "notes": list(canopy.notes), "checked": canopy.checked is not None}))}
+        for prefix, model in (("chm_", canopy.chm), ("checked_", canopy.checked)):
+            if model is None:
+                continue
+            g = model.grid
+            arrays.update({prefix + "grid": np.array([g.xmin, g.ymax, g.cell, g.width, g.height]),
+                           prefix + "dtm": model.dtm, prefix + "dsm": model.dsm,
+                           prefix + "chm": model.chm, prefix + "footprint": model.footprint,
+                           prefix + "counts": np.array([model.n_ground, model.n_surface, model.n_filled])})
+        os.makedirs(os.path.dirname(self.canopy_path), exist_ok=True)
+        with atomic_output(self.canopy_path, suffix=".npz") as tmp:
+            with open(tmp, "wb") as fh:
+                np.savez(fh, **arrays)          # read back once, soon: not worth compressing
+        return dict(info, crs=None, canopy=True)
+
+    def canopy_kept(self) -> bool:
+        """Whether :meth:`save_canopy` kept this run's canopy of the tile."""
+        try:
+            with np.load(self.canopy_path, allow_pickle=False) as z:
+                return str(z["signature"]) == self.signature
+        except (OSError, KeyError, ValueError):
+            return False
+
+    def _kept_canopy(self):
+        """The canopy :meth:`save_canopy` kept for this run, or None."""
+        from ..trees import PalmCanopy
+        from ..trees.chm import CanopyHeightModel
+
+        try:
+            with np.load(self.canopy_path, allow_pickle=False) as z:
+                if str(z["signature"]) != self.signature:
+                    return None
+                meta = json.loads(str(z["meta"]))
+                info = json.loads(str(z["info"]))
+                info["crs"] = str(z["crs"]) or None
+                models = {}
+                for prefix in ("chm_", "checked_"):
+                    if prefix + "grid" not in z.files:
+                        continue
+                    g = z[prefix + "grid"]
+                    counts = z[prefix + "counts"]
+                    models[prefix] = CanopyHeightModel(
+                        grid=GridSpec(float(g[0]), float(g[1]), float(g[2]), int(g[3]), int(g[4])),
+                        dtm=z[prefix + "dtm"], dsm=z[prefix + "dsm"], chm=z[prefix + "chm"],
+                        footprint=z[prefix + "footprint"], n_ground=int(counts[0]),
+                        n_surface=int(counts[1]), n_filled=int(counts[2]))
+        except (OSError, KeyError, ValueError):
+            return None
+        canopy = PalmCanopy(chm=models["chm_"], checked=models.get("checked_"),
+                            terrain_check=bool(meta["terrain_check"]), ground_source=meta["ground_source"],
+                            n_input=int(meta["n_input"]), n_used=int(meta["n_used"]),
+                            notes=tuple(meta["notes"]))
+        return canopy, info
+
+    def run(self) -> dict:
+        from ..io.crs import units as crs_units
+        from ..io.raster import HEIGHT_NODATA, write_height_raster
+        from ..trees import palm_trees
+
+        kept = self._kept_canopy() if os.path.exists(self.canopy_path) else None
+        canopy, info = kept if kept is not None else self.canopy()
+        summary = {"points": info["points"], "trees": 0, "read": info["read"], "ground_source": "",
+                   "canopy_kept": kept is not None}
+        if canopy is None:
+            empty = np.zeros(0)
+            _save_npz(self.paths["trees"], x=empty, y=empty, height=empty, crown_area=empty,
+                      crown_diameter=empty, crowns=np.zeros((0, self.params.pouring.n_rays, 2)),
+                      corrected=np.zeros(0, np.int32), local_id=np.zeros(0, np.int32))
+            return summary
+        crs = info["crs"]
+        result = palm_trees(canopy, self.params).in_crs(crs_units(crs, "point cloud"))
+        del canopy
         det = result.trees
         own = _core_mask(det.x, det.y, self.core_crs)
         idx = np.flatnonzero(own)
@@ -325,6 +417,8 @@ class PalmJob(_Job):
             os.makedirs(os.path.dirname(self.paths["chm"]), exist_ok=True)
             write_height_raster(self.paths["chm"], values, target, crs, "canopy height")
             summary["chm_nodata"] = HEIGHT_NODATA
+        if kept is not None:
+            os.remove(self.canopy_path)
         return summary
 
 
@@ -362,11 +456,13 @@ def keep_large_arrays_mapped() -> bool:
     return done
 
 
-def run_job(job) -> dict:
+def run_job(job, *after) -> dict:
     """Run ``job`` unless its marker says it is done; return its summary.
 
     The summary carries ``"tile"`` (the tile's name), ``"skipped"``
     (True when it was done before) and ``"seconds"`` (the job's time).
+    ``after`` are results of tasks it waited for (a :func:`run_canopy` of
+    its tile), not used.
     """
     keep_large_arrays_mapped()
     paths = job.paths
@@ -378,9 +474,32 @@ def run_job(job) -> dict:
 
     t0 = time.perf_counter()
     summary = job.run()
-    summary["seconds"] = time.perf_counter() - t0
+    # a canopy computed ahead of the job counts as the job's time
+    ahead = sum(float(a.get("seconds", 0.0)) for a in after if isinstance(a, dict) and a.get("canopy"))
+    summary["seconds"] = time.perf_counter() - t0 + (ahead if summary.get("canopy_kept") else 0.0)
     write_marker(paths["marker"], job.signature, summary)
     return dict(summary, tile=job.tile.name, skipped=False)
+
+
+def run_canopy(job: PalmJob) -> dict:
+    """Compute and keep the canopy of a palm tile (:meth:`PalmJob.save_canopy`); never fails.
+
+    Returns ``{"tile", "canopy", "seconds"}``; ``canopy`` False when the tile is done
+    already, has no points of its own, or the canopy failed (its :func:`run_job`
+    then computes it, and reports the error).
+    """
+    import time
+
+    keep_large_arrays_mapped()
+    t0 = time.perf_counter()
+    out = {"tile": job.tile.name, "canopy": False}
+    try:
+        if done_summary(job.paths["marker"], job.signature) is None and not job.canopy_kept():
+            out["canopy"] = bool(job.save_canopy().get("canopy"))
+    except Exception as exc:  # noqa: BLE001 - the tile's own job runs it again and reports it
+        out["error"] = f"{type(exc).__name__}: {exc}"
+    out["seconds"] = time.perf_counter() - t0
+    return out
 
 
 def finish_occupancy(folder: str, tile_name: str, prior, crs, horizontal: float = 1.0,

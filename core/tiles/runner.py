@@ -309,6 +309,12 @@ def worker_memory_limit(client) -> float:
     return float(min(limits)) if limits else float("inf")
 
 
+def worker_count(client) -> int:
+    """The number of the client's workers (at least 1)."""
+    info = client.scheduler_info(n_workers=-1) if _takes_n_workers(client) else client.scheduler_info()
+    return max(len(info.get("workers", {})), 1)
+
+
 def _takes_n_workers(client) -> bool:
     import inspect
 
@@ -329,7 +335,9 @@ def _reason(exc) -> str:
 
 def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, is_cancelled=None,
               on_result: Callable = None):
-    """Submit ``{name: (function, argument)}`` and gather them as they complete.
+    """Submit ``{name: (function, argument, *after)}`` and gather them as they complete.
+
+    ``after`` are futures the task waits for (their results are passed on).
 
     Returns
     -------
@@ -341,8 +349,8 @@ def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, 
     mon = as_monitor(progress, is_cancelled)
     run_id = uuid.uuid4().hex[:8]
     futures = {}
-    for name, (func, arg) in tasks.items():
-        fut = client.submit(func, arg, key=f"grove-{name}-{run_id}", retries=retries, pure=False)
+    for name, (func, arg, *after) in tasks.items():
+        fut = client.submit(func, arg, *after, key=f"grove-{name}-{run_id}", retries=retries, pure=False)
         futures[fut] = name
     results, failed = {}, {}
     pending = set(futures)
@@ -380,7 +388,7 @@ def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, 
 
 def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=None, progress=None,
              is_cancelled=None, log: Callable = None, check_paths: Sequence[str] = (),
-             done_before: int = 0) -> RunResult:
+             done_before: int = 0, waits: Optional[Dict[str, object]] = None) -> RunResult:
     """Run tile jobs (:mod:`.jobs`) on Dask; finished tiles of an earlier run are skipped.
 
     Parameters
@@ -397,6 +405,9 @@ def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=No
     done_before : int
         Tiles of the same run finished before these jobs (counted in the log's
         "Tile ... done (k of n)").
+    waits : dict, optional
+        Tile name -> a future its job waits for (the palm tiles' canopies,
+        :func:`.jobs.run_canopy`).
 
     Returns
     -------
@@ -434,7 +445,8 @@ def run_jobs(jobs: Sequence, cluster: ClusterParams = ClusterParams(), client=No
                 result.failed[job.tile.name] = (f"the input file '{bad[0].path}' could not be read: "
                                                 f"{bad_files[bad[0].path]}")
                 continue
-            tasks[job.tile.name] = (run_job, job)
+            wait_for = (waits or {}).get(job.tile.name)
+            tasks[job.tile.name] = (run_job, job) if wait_for is None else (run_job, job, wait_for)
         n = len(tasks) + done_before
         count = [done_before]
 

@@ -33,7 +33,7 @@ from .jobs import (
     tile_paths,
     write_marker,
 )
-from .runner import ClusterParams, close, connect, run_jobs, run_tasks, worker_memory_limit
+from .runner import ClusterParams, close, connect, run_jobs, run_tasks, worker_count, worker_memory_limit
 from .tiling import Tiling, make_tiles, snap_length
 
 __all__ = ["TilesResult", "TilesFailed", "ground_tiles", "orchard_map_tiles", "palm_inventory_tiles",
@@ -248,11 +248,12 @@ def _check_memory(kind, tiles, tiling, limit, cells):
 
 
 def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, check_paths,
-         after=None, crs=None, first=None):
+         after=None, crs=None, first=None, waits=None):
     """Run ``jobs`` and gather a :class:`TilesResult` over ``tiles``.
 
     ``first`` holds the summaries of tiles already run in this run (the palm
-    inventory's fullest tile, which sets the estate's crown scale).
+    inventory's fullest tile, which sets the estate's crown scale); ``waits``
+    the futures of canopies computed meanwhile (tile name -> future).
     """
     own = client is None
     local = None
@@ -264,7 +265,7 @@ def _run(kind, jobs, tiles, tiling, folder, cluster, client, cells, mon, log, ch
             log(f"{len(tiles)} tile(s) of {tiling.tile_size:g} m with a {tiling.buffer:g} m buffer; "
                 f"about {need / 1024 ** 3:.2f} GiB per tile at most.")
         run = run_jobs(jobs, cluster, client=client, progress=mon.sub(0.0, 0.9 if after else 1.0),
-                       log=log, done_before=len(first or {}))
+                       log=log, done_before=len(first or {}), waits=waits)
         summaries = dict(first or {}, **run.summaries)
         summaries = {t.name: summaries[t.name] for t in tiles if t.name in summaries}
         result = TilesResult(folder=folder, tiles=[t.name for t in tiles], tile_size=tiling.tile_size,
@@ -501,10 +502,34 @@ def palm_inventory_tiles(inputs, folder: str, params=None, model_path: Optional[
             close(client, local)
 
 
+def _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, params, model_path,
+                    retries, log):
+    """Submit :func:`.jobs.run_canopy` for up to twice as many tiles as there are other workers,
+    the fullest first; tile name -> future."""
+    from .jobs import run_canopy
+
+    import uuid
+
+    run_id = uuid.uuid4().hex[:8]
+    n = 2 * (worker_count(client) - 1)
+    rest = sorted((t for t in tiles if t.name != fullest.name), key=lambda t: -t.expected_points)[:n]
+    ahead = {}
+    for t in rest:
+        job = PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
+                      horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
+                      model_path=model_path, chm=bool(chm))
+        ahead[t.name] = client.submit(run_canopy, job, key=f"grove-canopy-{t.name}-{run_id}",
+                                      retries=retries, pure=False)
+    if ahead and log is not None:
+        log(f"Canopies of {len(ahead)} tile(s) computed while tile {fullest.name} sets the crown scale.")
+    return ahead
+
+
 def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
               cluster, client, mon, log):
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
     first = {}
+    ahead = {}
     estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
     if estimated:
         # one crown scale for the estate, so that the smoothing and the windows agree on both
@@ -526,8 +551,16 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
             job = PalmJob(tile=fullest, folder=folder, signature=signature_of(sig, fullest.name, bool(chm)),
                           horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
                           model_path=model_path, chm=bool(chm))
-            results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
-                                        mon.sub(0.0, 0.1))
+            # meanwhile the other workers compute the canopies of the next fullest tiles (the
+            # canopy does not depend on the crown scale); their tiles' jobs find them kept
+            ahead = _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, params,
+                                    model_path, cluster.retries, log)
+            try:
+                results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
+                                            mon.sub(0.0, 0.1))
+            except BaseException:
+                client.cancel(list(ahead.values()))
+                raise
             summary = results.get(fullest.name)
             if summary is None:                   # it runs again below, and is reported there
                 if log is not None:
@@ -561,9 +594,16 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
             result.outputs["chm"] = _mosaic(chm, [tile_paths(folder, "palm", n)["chm"]
                                                   for n in result.tiles], HEIGHT_NODATA, sub)
 
-    result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
-                  mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
-                  catalog.crs, first=first)
+    try:
+        result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
+                      mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
+                      catalog.crs, first=first, waits=ahead)
+    except BaseException:
+        client.cancel(list(ahead.values()))
+        raise
+    finally:
+        for fut in ahead.values():
+            fut.release()
     result.extra["trees"] = result.total("trees")
     result.extra["crown_scale"] = params.pouring.crown_scale
     checked = [(v.get("terrain_checked"), v.get("read", 0)) for v in result.summaries.values()

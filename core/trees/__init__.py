@@ -29,11 +29,15 @@ from .matching import (
     match_trees,
 )
 from .palms import (
+    PalmCanopy,
     PalmInventoryParams,
     PalmInventoryResult,
     checked_ground,
+    palm_canopy,
+    palm_canopy_cloud,
     palm_inventory,
     palm_inventory_cloud,
+    palm_trees,
 )
 from .pouring import (
     PALM_PARAMS,
@@ -53,7 +57,8 @@ __all__ = [
     "STATUS_COLOURS", "STATUS_COMMISSION", "STATUS_DETECTED", "STATUS_OMISSION", "MatchResult",
     "greedy_match", "match_trees",
     "Lattice", "planting_lattice",
-    "PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory", "palm_inventory_cloud",
+    "PalmCanopy", "PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_canopy", "palm_canopy_cloud",
+    "palm_inventory", "palm_inventory_cloud", "palm_trees",
     "PALM_PARAMS", "PouringParams", "TreeDetection", "correct_rays", "detect_trees", "detect_trees_raster", "pour",
     "smooth_chm", "smoothing_sigma",
 ]

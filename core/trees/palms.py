@@ -46,8 +46,8 @@ from ..progress import as_monitor
 from .chm import CanopyHeightModel, CanopyHeightParams, canopy_height_model, canopy_heights, terrain_on
 from .pouring import PALM_PARAMS, PouringParams, TreeDetection, detect_trees
 
-__all__ = ["PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_inventory",
-           "palm_inventory_cloud"]
+__all__ = ["PalmCanopy", "PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_canopy",
+           "palm_canopy_cloud", "palm_inventory", "palm_inventory_cloud", "palm_trees"]
 
 #: Cloth simulation for clouds without ground: 2 m cloth (scene "relief")
 #: and a 0.3 m class threshold.  On generated plantations 0.3 m gave a
@@ -218,6 +218,47 @@ class PalmInventoryResult:
     terrain_dropped: int = 0
     dropped_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
 
+    def in_crs(self, units) -> "PalmInventoryResult":
+        """The trees' positions and the CHM in the units of a CRS (``units``, from metres)."""
+        if units.metric:
+            return self
+        return replace(self, trees=self.trees.in_crs(units), chm=self.chm.in_crs(units),
+                       dropped_xy=self.dropped_xy / units.horizontal)
+
+
+@dataclass(frozen=True)
+class PalmCanopy:
+    """What :func:`palm_canopy` hands to :func:`palm_trees`: steps 1-3 of the palm inventory.
+
+    Attributes
+    ----------
+    chm : CanopyHeightModel
+        On the ground the chain used (the cloth's with the terrain check).
+    checked : CanopyHeightModel or None
+        With the terrain check: the canopy heights on the checked terrain.
+    terrain_check : bool
+        Whether the terrain check ran (a cloth simulation on a cloud
+        without ground classes).
+    ground_source : str
+        As :attr:`PalmInventoryResult.ground_source`.
+    n_input, n_used : int
+    labels : ndarray (n_used,), uint8, or None
+    kept : ndarray (n_used,), int64, or None
+        As in :class:`PalmInventoryResult` (None once written to a file and
+        read back).
+    notes : tuple of str
+    """
+
+    chm: CanopyHeightModel
+    checked: Optional[CanopyHeightModel]
+    terrain_check: bool
+    ground_source: str
+    n_input: int
+    n_used: int
+    labels: Optional[np.ndarray] = None
+    kept: Optional[np.ndarray] = None
+    notes: tuple = ()
+
 
 def checked_ground(xyz: np.ndarray, cloth: np.ndarray, adaptive: np.ndarray,
                    slope: float = CHECK_SLOPE, tolerance: float = CHECK_TOLERANCE,
@@ -356,12 +397,43 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     Returns
     -------
     PalmInventoryResult
+        :func:`palm_trees` of :func:`palm_canopy`.
 
     Raises
     ------
     InputError
         An empty cloud, every point excluded, no palm class among the
         classifier's labels.
+    """
+    mon = as_monitor(progress, is_cancelled)
+    canopy = palm_canopy(xyz, classification, params, origin=origin, model=model,
+                         progress=mon.sub(0.0, 0.8), on_step=on_step, withheld=withheld, anchor=anchor)
+    result = palm_trees(canopy, params, progress=mon.sub(0.8, 1.0), on_step=on_step)
+    mon.report(1.0)
+    return result
+
+
+def palm_canopy(xyz: np.ndarray, classification: np.ndarray,
+                params: PalmInventoryParams = PalmInventoryParams(),
+                origin=(0.0, 0.0, 0.0), model=None, progress=None, is_cancelled=None,
+                on_step: Optional[Callable[[str], None]] = None,
+                withheld: Optional[np.ndarray] = None,
+                anchor: Optional[Sequence[float]] = None) -> PalmCanopy:
+    """Steps 1-3 of :func:`palm_inventory`: voxel filter, ground, canopy height model.
+
+    The parameters are :func:`palm_inventory`'s (``params.pouring`` is not
+    used).  :func:`palm_trees` finds the palms on the result; the tiles
+    (:func:`grove.core.tiles.palm_inventory_tiles`) compute the canopies of
+    several tiles while the estate's crown scale is being set.
+
+    Returns
+    -------
+    PalmCanopy
+
+    Raises
+    ------
+    InputError
+        As :func:`palm_inventory`.
     """
     mon = as_monitor(progress, is_cancelled)
     step = on_step or (lambda name: None)
@@ -383,7 +455,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     kept = None
     if params.voxel_size and params.voxel_size > 0:
         step("Voxel filter")
-        kept = voxel_filter(xyz, params.voxel_size, progress=mon.sub(0.0, 0.08), origin=origin)
+        kept = voxel_filter(xyz, params.voxel_size, progress=mon.sub(0.0, 0.1), origin=origin)
         if len(kept) == len(xyz):
             kept = None
         else:
@@ -391,7 +463,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
             cls = cls[kept]
     if present is not None:
         kept = present if kept is None else present[kept]
-    mon.step(0.08)
+    mon.step(0.1)
 
     # 2. ground (and classes) -----------------------------------------------------------
     excluded = np.isin(cls, np.asarray(params.exclude_classes, dtype=np.uint8))
@@ -402,7 +474,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
     check = False
     if model is not None:
         step("Classification")
-        sub = mon.sub(0.08, 0.55)
+        sub = mon.sub(0.1, 0.6875)
         inc = ~excluded
         res = classify_points(xyz[inc] if not inc.all() else xyz, model,
                                    progress=sub.sub(0.0, 0.9))
@@ -438,7 +510,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
         check = params.terrain_check and isinstance(algorithm, CSF)
         pts = xyz[inc] if not inc.all() else xyz
         lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
-        gres = classify_ground(pts, algorithm, progress=mon.sub(0.08, 0.48 if check else 0.55),
+        gres = classify_ground(pts, algorithm, progress=mon.sub(0.1, 0.6 if check else 0.6875),
                                is_cancelled=is_cancelled, origin=origin, lattice=lattice)
         cloth = np.asarray(gres.ground, dtype=bool)
         labels = cls.copy()
@@ -446,7 +518,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
         ground_source = "csf" if isinstance(algorithm, CSF) else "adaptive"
         if check:
             step("Heights: terrain check")
-            ares = classify_ground(pts, AdaptiveGround(), progress=mon.sub(0.48, 0.55),
+            ares = classify_ground(pts, AdaptiveGround(), progress=mon.sub(0.6, 0.6875),
                                    is_cancelled=is_cancelled, origin=origin)
             checked = checked_ground(pts, cloth, np.asarray(ares.ground, dtype=bool))
             del ares
@@ -454,7 +526,7 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
                 height_ground = np.zeros(len(xyz), dtype=bool)
                 height_ground[inc] = checked
             del pts, checked
-    mon.step(0.55)
+    mon.step(0.6875)
 
     # 3. canopy height model ------------------------------------------------------------
     step("Canopy height model")
@@ -463,21 +535,42 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
                                     dsm_classes=dsm_classes, dtm_method=params.dtm_method)
     two = height_ground is not None
     chm = canopy_height_model(xyz, labels, chm_params, origin=origin,
-                              progress=mon.sub(0.55, 0.7 if two else 0.8))
+                              progress=mon.sub(0.6875, 0.875 if two else 1.0))
     checked_chm = None
     if two:
         checked_chm = _checked_model(chm, terrain_on(chm, xyz, height_ground, chm_params, origin,
-                                                     progress=mon.sub(0.7, 0.8)))
+                                                     progress=mon.sub(0.875, 1.0)))
         del height_ground
-    mon.step(0.8)
+    mon.report(1.0)
+    return PalmCanopy(chm=chm, checked=checked_chm, terrain_check=check, ground_source=ground_source,
+                      n_input=n_input, n_used=len(xyz), labels=labels, kept=kept, notes=tuple(notes))
 
-    # 4. trees ----------------------------------------------------------------------------
+
+def palm_trees(canopy: PalmCanopy, params: PalmInventoryParams = PalmInventoryParams(),
+               progress=None, is_cancelled=None,
+               on_step: Optional[Callable[[str], None]] = None) -> PalmInventoryResult:
+    """Step 4 of :func:`palm_inventory`: the palms on a :func:`palm_canopy`, by pouring.
+
+    ``params.pouring`` sets the detection (the palm defaults, or a fixed
+    crown scale handed to every tile of an estate).  With the terrain check
+    the tops found on the cloth's canopy heights get their heights on the
+    checked ones, and those below the minimum height are dropped.
+
+    Returns
+    -------
+    PalmInventoryResult
+        Its ``labels`` and ``kept`` are the canopy's (``None`` for a canopy
+        read back from a file).
+    """
+    mon = as_monitor(progress, is_cancelled)
+    step = on_step or (lambda name: None)
+    chm, checked_chm = canopy.chm, canopy.checked
     step("Tree detection (pouring)")
     # the DTM lets the positions ignore the slope (tops on CHM + DTM)
-    trees = detect_trees(chm.chm, chm.grid, params.pouring, progress=mon.sub(0.8, 1.0),
+    trees = detect_trees(chm.chm, chm.grid, params.pouring, progress=mon.sub(0.0, 1.0),
                          dtm=chm.dtm)
     share, dropped = math.nan, np.zeros((0, 2))
-    if check:
+    if canopy.terrain_check:
         share = 0.0
         if checked_chm is not None:
             # found on the cloth's canopy heights, measured against the checked terrain
@@ -490,10 +583,10 @@ def palm_inventory(xyz: np.ndarray, classification: np.ndarray,
             trees = _drop_trees(trees, high)
             chm = checked_chm
     mon.report(1.0)
-    return PalmInventoryResult(trees=trees, chm=chm, ground_source=ground_source,
-                               n_input=n_input, n_used=len(xyz), labels=labels, kept=kept,
-                               notes=notes, terrain_checked=share, terrain_dropped=len(dropped),
-                               dropped_xy=dropped)
+    return PalmInventoryResult(trees=trees, chm=chm, ground_source=canopy.ground_source,
+                               n_input=canopy.n_input, n_used=canopy.n_used, labels=canopy.labels,
+                               kept=canopy.kept, notes=list(canopy.notes), terrain_checked=share,
+                               terrain_dropped=len(dropped), dropped_xy=dropped)
 
 
 def _checked_model(chm: CanopyHeightModel, checked_dtm: np.ndarray) -> CanopyHeightModel:
@@ -559,7 +652,19 @@ def palm_inventory_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmIn
     result = palm_inventory(xyz, cloud.classification, params, origin=origin, model=model,
                             progress=progress, is_cancelled=is_cancelled, on_step=on_step,
                             withheld=cloud.withheld, anchor=anchor)
-    if units.metric:
-        return result
-    return replace(result, trees=result.trees.in_crs(units), chm=result.chm.in_crs(units),
-                   dropped_xy=result.dropped_xy / units.horizontal)
+    return result.in_crs(units)
+
+
+def palm_canopy_cloud(cloud: PointCloud, params: PalmInventoryParams = PalmInventoryParams(),
+                      model=None, progress=None, is_cancelled=None,
+                      on_step: Optional[Callable[[str], None]] = None,
+                      anchor: Optional[Sequence[float]] = None) -> PalmCanopy:
+    """:func:`palm_canopy` of a whole cloud, in metres (as :func:`palm_inventory_cloud`).
+
+    ``palm_trees(palm_canopy_cloud(cloud, p), p).in_crs(cloud.units)`` is
+    ``palm_inventory_cloud(cloud, p)``.
+    """
+    xyz, origin = cloud.xyz_metres()
+    return palm_canopy(xyz, cloud.classification, params, origin=origin, model=model,
+                       progress=progress, is_cancelled=is_cancelled, on_step=on_step,
+                       withheld=cloud.withheld, anchor=anchor)
