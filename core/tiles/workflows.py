@@ -506,9 +506,9 @@ def _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, pa
                     retries, log):
     """Submit :func:`.jobs.run_canopy` for up to twice as many tiles as there are other workers,
     the fullest first; tile name -> future."""
-    from .jobs import run_canopy
-
     import uuid
+
+    from .jobs import run_canopy
 
     run_id = uuid.uuid4().hex[:8]
     n = 2 * (worker_count(client) - 1)
