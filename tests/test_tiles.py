@@ -266,6 +266,52 @@ def test_copc_inputs_give_the_laz_inputs_result(scenes, client, tmp_path):
         assert np.array_equal(ta.classification[oa], tb.classification[ob])
 
 
+@pytest.mark.shared
+def test_ground_tiles_in_feet_equal_the_single_cloud(shared_data, client, tmp_path):
+    """Autzen (international feet) cut into 2 x 2 files: the tiles' cloths on the estate's lattice
+    (in metres) give the single run's labels, and the DTM mosaic is laid out in feet.
+
+    A built-up area needs a wider buffer than a plantation: the cloth stops when its largest move
+    falls below 5 mm, and a small tile's cloth stops sooner than the whole's (45 against 115
+    iterations in the worst tile at 30 m). Measured agreement: 94.6 % at 30 m (93.4 % without
+    the lattice), 99.64 % at 60 m, 99.77 % at 90 m, 99.85 % at 150 m."""
+    import laspy
+    from grove.core import CSF, ground, read_cloud
+    from grove.core.io import read_raster
+    from grove.core.tiles import ground_tiles
+
+    src = os.path.join(shared_data, "misc", "autzen_trim.laz")
+    las = laspy.read(src)
+    x, y = np.asarray(las.x), np.asarray(las.y)
+    cx, cy = np.median(x) + 13.7, np.median(y) - 9.1               # seams in feet, off the cells
+    folder = tmp_path / "in"
+    folder.mkdir()
+    for name, m in (("a", (x < cx) & (y < cy)), ("b", (x >= cx) & (y < cy)),
+                    ("c", (x < cx) & (y >= cy)), ("d", (x >= cx) & (y >= cy))):
+        part = laspy.LasData(las.header)
+        part.points = las.points[m].copy()
+        part.write(str(folder / f"{name}.laz"))
+    csf = CSF()
+    result = ground_tiles(str(folder), str(tmp_path / "out"), csf, tile_size=120, buffer=60,
+                          client=client, dtm=str(tmp_path / "dtm.tif"))
+    whole = read_cloud(src)
+    ground.classify_cloud(whole, csf)
+    keys = point_keys(whole.xyz(local=False))
+    order = np.argsort(keys)
+    seen = agree = 0
+    for path in result.outputs["clouds"]:
+        tile = read_cloud(path)
+        k = point_keys(tile.xyz(local=False))
+        pos = order[np.searchsorted(keys[order], k)]
+        assert np.array_equal(keys[pos], k)
+        seen += len(k)
+        agree += int(np.count_nonzero(whole.classification[pos] == tile.classification))
+    assert seen == whole.n == 110_000
+    assert agree / seen >= 0.996                       # measured 0.99642
+    _values, gt, wkt = read_raster(result.outputs["dtm"])
+    assert gt[1] == pytest.approx(csf.cloth_resolution / 0.3048) and "Lambert" in wkt
+
+
 def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     """The mosaic is the single run's map (prior over the whole area) but near CSF's seams."""
     from grove.core import occupancy
