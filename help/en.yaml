@@ -692,9 +692,8 @@ csfgroundtiles: >-
   and the edge effect fades over a few tens of metres (at least 10 cloth cells; on generated plantations
   the labels of a 20 m buffer agreed with one run over the whole area on 99.94 % of the points, 99.96
   % at 40 m). Built-up areas need more: on real lidar of a suburb, 94.6 % at 30 m and 99.6 % at 60 m,
-  because a small tile's cloth stops moving sooner than the whole area's, before it has settled
-  over the buildings; use 60 m or more there. A buffer below 10 cloth cells (at least 20 m) is warned
-  about.</dd><dt>Workers (WORKERS,
+  because over buildings and their data gaps the edge effect reaches further; use 60 m or more
+  there. A buffer below 10 cloth cells (at least 20 m) is warned about.</dd><dt>Workers (WORKERS,
   default 0 = one per core)</dt><dd>Worker processes of the local Dask cluster, one thread each. Each
   needs the memory of one tile; use fewer workers than cores when memory is short.</dd><dt>Dask scheduler
   address (SCHEDULER, optional, default empty)</dt><dd>The address of a running Dask cluster, for

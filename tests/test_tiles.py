@@ -271,10 +271,11 @@ def test_ground_tiles_in_feet_equal_the_single_cloud(shared_data, client, tmp_pa
     """Autzen (international feet) cut into 2 x 2 files: the tiles' cloths on the estate's lattice
     (in metres) give the single run's labels, and the DTM mosaic is laid out in feet.
 
-    A built-up area needs a wider buffer than a plantation: the cloth stops when its largest move
-    falls below 5 mm, and a small tile's cloth stops sooner than the whole's (45 against 115
-    iterations in the worst tile at 30 m). Measured agreement: 94.6 % at 30 m (93.4 % without
-    the lattice), 99.64 % at 60 m, 99.77 % at 90 m, 99.85 % at 150 m."""
+    A built-up area needs a wider buffer than a plantation: there the cloth of a tile still
+    differs from the whole's more than 30 m in from the buffer's edge (not for want of
+    iterations: with both run to the tile's 45 the worst tile differs on as many points).
+    Measured agreement: 94.6 % at 30 m (93.4 % without the lattice), 99.64 % at 60 m, 99.77 % at
+    90 m, 99.85 % at 150 m."""
     import laspy
     from grove.core import CSF, ground, read_cloud
     from grove.core.io import read_raster
