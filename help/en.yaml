@@ -430,8 +430,9 @@ palminventory: >-
   markers (MARKER_SCALE; advanced, default 0.28)</dt><dd>The maxima of the scale-normalised Laplacian of
   Gaussian of the canopy height model at sigma = MARKER_SCALE times <i>s</i> (about the crown radius over
   the square root of 2) mark crowns: such a blob holds a whole crown, arches round a central pit or a
-  narrow spear on top included. A top-window or shape merge of two groups that each hold a marker is
-  refused, so touching crowns stay apart; where crowns interlock, the smoothed maxima vanish faster than
+  narrow spear on top included. No merge of two groups that each hold a marker is made (by the top
+  window, the prominence or the shape), so touching crowns stay apart and a young palm on the skirt
+  of a taller neighbour keeps its top; where crowns interlock, the smoothed maxima vanish faster than
   the crowns and the spacing is taken from the number of blobs when that is 13-30 % smaller. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
@@ -451,8 +452,8 @@ pouringtrees: >-
   to the <b>crown spacing</b> estimated from the CHM itself);</li><li>every local maximum
   at or above the minimum height is a tree top (a plateau is one top); maxima that are not the highest
   within the top window, or that rise less than the minimum prominence above the saddle to a higher
-  neighbour, join that neighbour (optionally also when their union is one round crown, and never
-  when both hold a <b>blob marker</b>);</li><li>each cell belongs to the top its steepest-ascent path reaches,
+  neighbour, join that neighbour (optionally also when their union is one round crown), but never
+  when both hold a <b>blob marker</b>;</li><li>each cell belongs to the top its steepest-ascent path reaches,
   the same as pouring water downhill from the tops until the surrounding minima: segments stop at
   minima, saddles and below the minimum height;</li><li>rays from each top to its segment border are
   corrected where their length or the angle between consecutive border points is implausible, and
@@ -517,8 +518,8 @@ pouringtrees: >-
   markers (MARKER_SCALE; advanced, default 0 = off)</dt><dd>The maxima of the scale-normalised
   Laplacian of Gaussian of the CHM at sigma = MARKER_SCALE times <i>s</i> mark crowns: at about the
   crown radius over the square root of 2 such a blob holds a whole crown, arches round a central pit
-  or a narrow spear on top included. A top-window or shape merge of two groups that each hold a marker
-  is refused, and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
+  or a narrow spear on top included. No merge of two groups that each hold a marker is made (by the
+  top window, the prominence or the shape), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
   spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. On the conifer
   plots it changed nothing measurable, so it is off by default.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of

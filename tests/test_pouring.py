@@ -280,6 +280,30 @@ def test_blob_markers_one_per_crown():
     assert m.detected == inner.sum()
 
 
+def test_two_blobs_are_never_merged_by_prominence():
+    """A young palm on the skirt of a taller one: its top rises less than MIN_PROMINENCE (0.03 m)
+    above the saddle, so the prominence merge joins it, unless both hold a blob marker."""
+    from scipy import ndimage
+
+    cell = 0.25
+    yy, xx = np.mgrid[0:120, 0:120] * cell
+    tall = 16.0 - 1.3 * np.hypot(xx - 12.0, yy - 15.0)                # a 16 m crown sloping away
+    young = 9.56 - 2.0 * np.hypot(xx - 17.15, yy - 15.0) ** 2         # 5.15 m from it
+    s = np.maximum(np.maximum(tall, young), 0.0).astype(np.float32)
+    peaks = (s == ndimage.maximum_filter(s, 3)) & (s > 3.5)
+    (r0, r1), (c0, c1) = np.nonzero(peaks)
+    assert (r0, c0, r1, c1) == (60, 48, 60, 69) and 9.53 < s[r1, c1] < 9.55
+    pour = core.trees.pouring.pour
+    seg, _rc, top, merged = pour(s, 3.5, 0.03, 0, 2.0, 0.0)
+    assert len(top) == 1 and merged == 1                            # joined by prominence
+    seg, _rc, top, merged = pour(s, 3.5, 0.03, 0, 2.0, 0.0, markers=(np.array([r0, r1]), np.array([c0, c1])))
+    assert merged == 0 and np.allclose(top, [16.0, s[r1, c1]])
+    assert seg[r0, c0] != seg[r1, c1] > 0
+    # one marker only: merged as before
+    seg, _rc, top, merged = pour(s, 3.5, 0.03, 0, 2.0, 0.0, markers=(np.array([r0]), np.array([c0])))
+    assert len(top) == 1 and merged == 1
+
+
 def test_palm_params_find_pitted_touching_crowns():
     chm, g, ref = _palm_grid()
     det = core.detect_trees(chm, g, core.PALM_PARAMS)

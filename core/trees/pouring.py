@@ -52,11 +52,13 @@ Heyder & Weinacker 2006) as used for oil palms by Kattenborn et al. (2014):
    the maxima of the scale-normalised Laplacian of Gaussian
    ``-sigma_L^2 (nabla^2 G * CHM)`` at ``sigma_L = marker_scale * s`` (about
    the crown radius over sqrt 2, which integrates a whole crown, central
-   pit or spear included, into one blob).  A top-window or shape merge of
-   two groups that each hold a marker is refused: two blobs are two crowns,
-   however round their union.  This keeps touching crowns apart when the
-   crown spacing was overestimated (interlocking crowns), where the shape
-   rule alone merges several palms.
+   pit or spear included, into one blob).  No merge of two groups that each
+   hold a marker is made, by prominence, top window or shape: two blobs are
+   two crowns, however round their union and however shallow their saddle.
+   This keeps touching crowns apart when the crown spacing was
+   overestimated (interlocking crowns), where the shape rule alone merges
+   several palms, and keeps a young palm whose top rises only centimetres
+   above the skirt of a taller neighbour.
    The tree's position is the centroid of its cells within ``top_depth`` of
    its top on the smoothed surface — the CHM, or the surface model
    ``CHM + DTM`` when a DTM is given, so that a slope does not pull the
@@ -914,8 +916,7 @@ def pour(smoothed: np.ndarray, min_height: float, min_prominence: float = 0.0,
         merged into a higher neighbour or dropped.  Default: ``min_height``.
     markers : tuple (rows, cols) of int arrays, optional
         Crown markers (:func:`blob_markers`): a segment holding one is
-        marked, and a top-window or shape merge of two marked groups is
-        refused.
+        marked, and no merge of two marked groups is made.
 
     Returns
     -------
@@ -1178,8 +1179,10 @@ def _merge_by_prominence(seg, s, top_rc, top_value, tol, near=0.0, near_tol=0.0,
     ``shape = (max_area, max_elongation, max_prominence)`` a top less than
     ``max_prominence`` above the saddle is also merged when the union is
     one round crown (:func:`_round_enough`).  With ``marked`` (boolean per
-    top) a window or shape merge of two marked groups is refused; a merged
-    group is marked when either part was.
+    top) no merge of two marked groups is made, by the prominence, the
+    window or the shape (a young palm on the skirt of a taller neighbour
+    rises only centimetres above the saddle, but it is a blob of its own);
+    a merged group is marked when either part was.
     """
     H, W = seg.shape
     n_tops = len(top_value)
@@ -1258,11 +1261,11 @@ def _merge_by_prominence(seg, s, top_rc, top_value, tol, near=0.0, near_tol=0.0,
             dc = top_rc[ra - 1, 1] - top_rc[rb - 1, 1]
             if dr * dr + dc * dc < near * near:
                 t = near_tol
-        ok = peak[rb] - h < t
-        two = mk[ra] and mk[rb]           # two blobs: two crowns
-        if not ok and sup[rb] and not two:
-            ok = True
-        if not ok and shape is not None and peak[rb] - h < max_prom and not two:
+        two = mk[ra] and mk[rb]           # two blobs: two crowns, however shallow the saddle
+        if two:
+            continue
+        ok = peak[rb] - h < t or sup[rb]
+        if not ok and shape is not None and peak[rb] - h < max_prom:
             ok = _round_enough(mom[ra] + mom[rb], area_of[ra], max_elong)
         if ok:
             root[rb] = ra
