@@ -440,7 +440,7 @@ palminventory: >-
   is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (m).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
-  the median scene and 0.92 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
+  the median scene and 0.91 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
   reach 0.95. Median position error 0.17 m, median height error 0.15 m. The palm values are
   not for forests: use grove:pouringtrees there. See docs/accuracy.md.</p><p>Reference: Kattenborn,
   T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single palm tree detection in plantations
