@@ -377,7 +377,8 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     crowns = np.concatenate([b.crowns for b in batches])
     assert crowns.shape[1:] == (params.pouring.n_rays, 2)
     share, cells = raster_agreement(single.chm.chm, single.chm.grid, result.outputs["chm"], 0.02)
-    assert cells > 200_000 and share >= 0.9995       # measured 0.99989, every one of them bit-identical
+    # measured 0.99989 within 0.02 m, and the same share bit-identical (26 of 229,449 cells differ)
+    assert cells > 200_000 and share >= 0.9995
 
 
 # -- resuming, failures, cancel, memory --------------------------------------------------------
@@ -535,25 +536,62 @@ def test_cancel_stops_the_run_and_keeps_finished_tiles(scenes, client, tmp_path)
     assert client.submit(sum, [1, 2], pure=False).result(timeout=30) == 3
 
 
+def test_a_kept_canopy_is_the_canopy(scenes, tmp_path):
+    """An unclassified tile (cloth and terrain check): its canopy written ahead and read back is
+    the canopy array for array, another run's is not used, and the job finds the same palms."""
+    from grove.core import trees
+    from grove.core.tiles import Tiling, make_tiles, read_catalog
+    from grove.core.tiles.jobs import PalmJob
+
+    cat = read_catalog(scenes["ground"])
+    tile = max(make_tiles(cat, Tiling(120, 30, (0.25, 0.1))), key=lambda t: t.expected_points)
+    job = PalmJob(tile=tile, folder=str(tmp_path / "a"), signature="run-1",
+                  anchor=tuple(float(v) for v in cat.mins), params=trees.PalmInventoryParams())
+    canopy, info = job.canopy()
+    assert canopy.terrain_check and canopy.checked is not None and canopy.ground_source == "csf"
+    assert job.save_canopy()["canopy"] and job.canopy_kept()
+    kept, kept_info = job._kept_canopy()
+    assert kept_info == info and info["points"] > 0
+    for name in ("chm", "checked"):
+        a, b = getattr(canopy, name), getattr(kept, name)
+        assert a.grid == b.grid and (a.n_ground, a.n_surface, a.n_filled) == (b.n_ground, b.n_surface, b.n_filled)
+        for field in ("dtm", "dsm", "chm", "footprint"):
+            np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
+            assert getattr(a, field).dtype == getattr(b, field).dtype
+    assert (kept.terrain_check, kept.ground_source, kept.n_input, kept.n_used, kept.notes) == \
+        (canopy.terrain_check, canopy.ground_source, canopy.n_input, canopy.n_used, canopy.notes)
+    other = dataclasses.replace(job, signature="run-2")
+    assert not other.canopy_kept() and other._kept_canopy() is None
+    used = job.run()
+    assert used["canopy_kept"] and not os.path.exists(job.canopy_path)
+    fresh = dataclasses.replace(job, folder=str(tmp_path / "b")).run()
+    assert not fresh["canopy_kept"] and used["trees"] == fresh["trees"] > 10
+    a, b = np.load(job.paths["trees"]), np.load(os.path.join(str(tmp_path / "b"), ".grove-tiles",
+                                                             "trees", f"{tile.name}.npz"))
+    for key in ("x", "y", "height", "crown_area"):
+        np.testing.assert_array_equal(a[key], b[key])
+
+
 def test_cancel_while_the_fullest_palm_tile_sets_the_scale(scenes, client, palm_run, tmp_path):
     """Cancel while the fullest tile runs and the other worker computes canopies ahead: the run
     stops, the cluster is free, and a rerun in the same folder gives the module run's palms."""
     from grove.core import CancelledError, trees
     from grove.core.tiles import iter_trees, palm_inventory_tiles
 
-    calls = []
+    lines = []
 
-    def cancelled():
-        calls.append(1)
-        return len(calls) > 3
+    def cancelled():                    # once the canopies ahead are queued behind the fullest tile
+        return any(line.startswith("Canopies of 2 tile(s) computed while") for line in lines)
 
     folder = str(tmp_path / "out")
     t0 = time.perf_counter()
     with pytest.raises(CancelledError):
         palm_inventory_tiles(scenes["palm"], folder, trees.PalmInventoryParams(), tile_size=60,
                              buffer=30, client=client, chm=str(tmp_path / "chm.vrt"),
-                             is_cancelled=cancelled)
+                             is_cancelled=cancelled, log=lines.append)
     assert time.perf_counter() - t0 < 60
+    assert not any("sets the estate's crown scale" in line for line in lines)
+    assert not os.path.exists(os.path.join(folder, ".grove-tiles", "crown_scale.json"))
     assert client.submit(sum, [1, 2], pure=False).result(timeout=60) == 3
     again = palm_inventory_tiles(scenes["palm"], folder, trees.PalmInventoryParams(), tile_size=60,
                                  buffer=30, client=client, chm=str(tmp_path / "chm.vrt"))

@@ -96,10 +96,11 @@ def classify_cloud(cloud: PointCloud, algorithm: CSF = CSF(), progress=None,
     progress, is_cancelled : callable, optional
     anchor : sequence of 3 floats, optional
         The smallest x, y, z (metres, absolute) of the estate that
-        ``cloud`` is a tile of: the cloth is laid on that estate's lattice
-        and starts where one run over the estate would start it, so that
-        neighbouring tiles agree (see
-        :func:`~grove.core.ground.csf.simulate_cloth`).  The adaptive
+        ``cloud`` is a tile of (its files' headers): the cloth is laid on
+        that lattice and starts at that height, so that neighbouring tiles
+        agree with each other, and with one run over the estate unless
+        noise or withheld points lie lower or further out than every
+        other point (see :func:`~grove.core.ground.csf.simulate_cloth`).  The adaptive
         filter's cells are in absolute coordinates anyway.
 
     Returns

@@ -368,12 +368,12 @@ class PalmJob(_Job):
                         dtm=z[prefix + "dtm"], dsm=z[prefix + "dsm"], chm=z[prefix + "chm"],
                         footprint=z[prefix + "footprint"], n_ground=int(counts[0]),
                         n_surface=int(counts[1]), n_filled=int(counts[2]))
+            canopy = PalmCanopy(chm=models["chm_"], checked=models.get("checked_"),
+                                terrain_check=bool(meta["terrain_check"]),
+                                ground_source=meta["ground_source"], n_input=int(meta["n_input"]),
+                                n_used=int(meta["n_used"]), notes=tuple(meta["notes"]))
         except (OSError, KeyError, ValueError):
             return None
-        canopy = PalmCanopy(chm=models["chm_"], checked=models.get("checked_"),
-                            terrain_check=bool(meta["terrain_check"]), ground_source=meta["ground_source"],
-                            n_input=int(meta["n_input"]), n_used=int(meta["n_used"]),
-                            notes=tuple(meta["notes"]))
         return canopy, info
 
     def run(self) -> dict:
@@ -381,7 +381,11 @@ class PalmJob(_Job):
         from ..io.raster import HEIGHT_NODATA, write_height_raster
         from ..trees import palm_trees
 
-        kept = self._kept_canopy() if os.path.exists(self.canopy_path) else None
+        kept = None
+        if os.path.exists(self.canopy_path):
+            kept = self._kept_canopy()
+            if kept is None:                    # another run's, or damaged: not used, not kept
+                os.remove(self.canopy_path)
         canopy, info = kept if kept is not None else self.canopy()
         summary = {"points": info["points"], "trees": 0, "read": info["read"], "ground_source": "",
                    "canopy_kept": kept is not None}

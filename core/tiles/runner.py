@@ -334,10 +334,13 @@ def _reason(exc) -> str:
 
 
 def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, is_cancelled=None,
-              on_result: Callable = None):
+              on_result: Callable = None, on_submit: Callable = None):
     """Submit ``{name: (function, argument, *after)}`` and gather them as they complete.
 
-    ``after`` are futures the task waits for (their results are passed on).
+    ``after`` are futures the task waits for (their results are passed on); a
+    task that fails because one of them failed (its worker died) runs once
+    more without them.  ``on_submit()`` is called once all are submitted
+    (to queue other work behind them).
 
     Returns
     -------
@@ -348,10 +351,14 @@ def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, 
 
     mon = as_monitor(progress, is_cancelled)
     run_id = uuid.uuid4().hex[:8]
-    futures = {}
+    futures, plain, waits = {}, {}, {}
     for name, (func, arg, *after) in tasks.items():
         fut = client.submit(func, arg, *after, key=f"grove-{name}-{run_id}", retries=retries, pure=False)
         futures[fut] = name
+        if after:
+            waits[fut], plain[name] = after, (func, arg)
+    if on_submit is not None:
+        on_submit()
     results, failed = {}, {}
     pending = set(futures)
     total = max(len(futures), 1)
@@ -372,6 +379,14 @@ def run_tasks(client, tasks: Dict[str, tuple], retries: int = 1, progress=None, 
                         on_result(name, results[name])
                 elif fut.status == "cancelled":
                     failed[name] = "cancelled"
+                elif fut in waits and any(getattr(w, "status", "") == "error" for w in waits[fut]):
+                    # what it waited for failed, not the task: once more on its own
+                    func, arg = plain.pop(name)
+                    del waits[fut]
+                    again = client.submit(func, arg, key=f"grove-{name}-{run_id}-again",
+                                          retries=retries, pure=False)
+                    futures[again] = name
+                    pending.add(again)
                 else:
                     failed[name] = _reason(fut.exception())
                     if on_result is not None:

@@ -177,7 +177,7 @@ def _manifest_check(folder: str, kind: str, signature: str) -> None:
         if old.get("signature") not in (None, signature):
             raise InputError(
                 f"The output folder '{folder}' holds the tiles of another run ({old.get('kind')}, "
-                "other inputs, parameters or tiling). Choose an empty folder, or delete it to "
+                "other inputs, parameters or tiling, or an older Grove). Choose an empty folder, or delete it to "
                 "start again; with the same inputs and parameters a run resumes where it stopped.")
     with atomic_output(path, suffix=".json") as tmp:
         with open(tmp, "w", encoding="utf-8") as fh:
@@ -198,8 +198,8 @@ def _check_folder(folder: str) -> str:
     return folder
 
 
-#: in every run's signature: a folder that older tiles' code began is started afresh, not
-#: completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21)
+#: in every run's signature: a folder that older tiles' code began is refused as another run's,
+#: not completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21)
 _METHOD = 2
 
 
@@ -527,9 +527,22 @@ def _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, pa
 
 def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
               cluster, client, mon, log):
+    ahead = {}                  # the canopies computed ahead (tile name -> future)
+    try:
+        return _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, sig,
+                           csf_res, cluster, client, mon, log, ahead)
+    except BaseException:
+        client.cancel(list(ahead.values()))
+        raise
+    finally:
+        for fut in ahead.values():
+            fut.release()
+
+
+def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
+                cluster, client, mon, log, ahead):
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
     first = {}
-    ahead = {}
     estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
     if estimated:
         # one crown scale for the estate, so that the smoothing and the windows agree on both
@@ -552,15 +565,15 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
                           horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
                           model_path=model_path, chm=bool(chm))
             # meanwhile the other workers compute the canopies of the next fullest tiles (the
-            # canopy does not depend on the crown scale); their tiles' jobs find them kept
-            ahead = _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, params,
-                                    model_path, cluster.retries, log)
-            try:
-                results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
-                                            mon.sub(0.0, 0.1))
-            except BaseException:
-                client.cancel(list(ahead.values()))
-                raise
+            # canopy does not depend on the crown scale); their tiles' jobs find them kept. They
+            # are submitted after the fullest tile's job, which so takes the first free worker.
+
+            def canopies_ahead():
+                ahead.update(_canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog,
+                                             params, model_path, cluster.retries, log))
+
+            results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
+                                        mon.sub(0.0, 0.1), on_submit=canopies_ahead)
             summary = results.get(fullest.name)
             if summary is None:                   # it runs again below, and is reported there
                 if log is not None:
@@ -594,16 +607,9 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
             result.outputs["chm"] = _mosaic(chm, [tile_paths(folder, "palm", n)["chm"]
                                                   for n in result.tiles], HEIGHT_NODATA, sub)
 
-    try:
-        result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
-                      mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
-                      catalog.crs, first=first, waits=ahead)
-    except BaseException:
-        client.cancel(list(ahead.values()))
-        raise
-    finally:
-        for fut in ahead.values():
-            fut.release()
+    result = _run("palm", jobs, tiles, tiling, folder, cluster, client, (params.resolution, csf_res),
+                  mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
+                  catalog.crs, first=first, waits=ahead)
     result.extra["trees"] = result.total("trees")
     result.extra["crown_scale"] = params.pouring.crown_scale
     checked = [(v.get("terrain_checked"), v.get("read", 0)) for v in result.summaries.values()

@@ -313,7 +313,8 @@ class PouringParams:
 #: the top 0.75 m (on CHM + DTM when palm_inventory passes the DTM).  Round 2
 #: added blob markers at 0.28 s: window and shape merges between two marked
 #: crowns are refused (worst case over the tuning scenes 0.57 -> 0.75, where
-#: interlocking crowns made the crown spacing 20 % too large).
+#: interlocking crowns made the crown spacing 20 % too large); since session
+#: 13 the prominence merge refuses them too (docs/accuracy.md).
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
