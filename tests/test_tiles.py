@@ -536,6 +536,19 @@ def test_cancel_stops_the_run_and_keeps_finished_tiles(scenes, client, tmp_path)
     assert client.submit(sum, [1, 2], pure=False).result(timeout=30) == 3
 
 
+def test_a_task_whose_dependency_failed_runs_on_its_own(client):
+    """A tile's job waits for its canopy; if that task fails (its worker died), the job runs
+    once more without it instead of being reported failed."""
+    import operator
+
+    from grove.core.tiles.runner import run_tasks
+
+    broken = client.submit(operator.truediv, 1, 0, pure=False)     # fails: ZeroDivisionError
+    done, failed = run_tasks(client, {"t": (abs, -42, broken)})
+    assert done == {"t": 42} and failed == {}
+    broken.release()
+
+
 def test_a_kept_canopy_is_the_canopy(scenes, tmp_path):
     """An unclassified tile (cloth and terrain check): its canopy written ahead and read back is
     the canopy array for array, another run's is not used, and the job finds the same palms."""
