@@ -19,7 +19,7 @@ GROUND_ALGORITHMS = (csf.CSF, adaptive.AdaptiveGround)
 
 
 def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_cancelled=None,
-                    height_dtype=np.float64, origin=(0.0, 0.0), lattice=None):
+                    height_dtype=np.float64, origin=(0.0, 0.0), anchor=None):
     """Ground points and signed heights above the ground surface, by ``algorithm``.
 
     Parameters
@@ -31,14 +31,15 @@ def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_canc
     progress, is_cancelled : callable, optional
     height_dtype : numpy dtype
         Of the heights (computed in float64 either way).
-    origin : (float, float)
-        The x, y origin of ``xyz`` (metres): the adaptive filter's cells are
+    origin : (float, float) or (float, float, float)
+        The origin of ``xyz`` (metres): the adaptive filter's cells are
         laid out in absolute coordinates (the cloth, as the official CSF,
         starts at the cloud's corner).
-    lattice : (x, y) or (x, y, z), optional
-        CSF only: the corner of the larger cloud that ``xyz`` is a tile of,
-        in the coordinates of ``xyz`` (see
-        :func:`~grove.core.ground.csf.simulate_cloth`).
+    anchor : (x, y) or (x, y, z), optional
+        CSF only: the corner (absolute metres) of the estate that ``xyz`` is
+        a tile of; the cloth is laid on its lattice (``anchor - origin``,
+        see :func:`~grove.core.ground.csf.simulate_cloth`; z only with a
+        three-value ``origin``).
 
     Returns
     -------
@@ -46,6 +47,7 @@ def classify_ground(xyz: np.ndarray, algorithm=csf.CSF(), progress=None, is_canc
         ``ground`` (N,) bool, ``height`` (N,), ``surface``.
     """
     if isinstance(algorithm, csf.CSF):
+        lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
         return csf.classify_ground(xyz, algorithm, progress=progress, is_cancelled=is_cancelled,
                                    height_dtype=height_dtype, lattice=lattice)
     if isinstance(algorithm, adaptive.AdaptiveGround):

@@ -123,9 +123,8 @@ def classify_cloud(cloud: PointCloud, algorithm: CSF = CSF(), progress=None,
     xyz, origin = cloud.xyz_metres()
     every = bool(included.all())
     sub = xyz if every else xyz[included]
-    lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
     result = classify_ground(sub, algorithm, progress=progress, is_cancelled=is_cancelled,
-                             height_dtype=np.float32, origin=origin, lattice=lattice)
+                             height_dtype=np.float32, origin=origin, anchor=anchor)
     if every:
         height = result.height
         ground = result.ground

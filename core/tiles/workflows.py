@@ -335,9 +335,10 @@ def ground_tiles(inputs, folder: str, csf=None, tile_size: float = 0.0,
     folder, catalog, units, tiling, tiles, sig = _prepare(
         "ground", inputs, folder, tile_size, buffer, 0.0, res, (res,), csf, mon.sub(0.0, 0.02))
     _manifest_check(folder, "ground", sig)
+    anchor = _anchor(catalog, units)
     jobs = [GroundJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(dtm)),
-                      horizontal=units.horizontal, anchor=_anchor(catalog, units), csf=csf,
-                      dtm=bool(dtm)) for t in tiles]
+                      horizontal=units.horizontal, anchor=anchor, csf=csf, dtm=bool(dtm))
+            for t in tiles]
     paths = [c.path for c in catalog.files] + [folder]
 
     def after(client, result, sub):
@@ -400,9 +401,9 @@ def orchard_map_tiles(inputs, folder: str, params=None, tile_size: float = 0.0,
         "orchard", inputs, folder, tile_size, buffer, params.cell_size, params.fine_resolution,
         cells, params, mon.sub(0.0, 0.02))
     _manifest_check(folder, "orchard", sig)
+    anchor = _anchor(catalog, units)
     jobs = [OrchardJob(tile=t, folder=folder, signature=signature_of(sig, t.name),
-                       horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params)
-            for t in tiles]
+                       horizontal=units.horizontal, anchor=anchor, params=params) for t in tiles]
     paths = [c.path for c in catalog.files] + [folder]
 
     def after(client, result, sub):
@@ -502,10 +503,9 @@ def palm_inventory_tiles(inputs, folder: str, params=None, model_path: Optional[
             close(client, local)
 
 
-def _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, params, model_path,
-                    retries, log):
+def _canopies_ahead(client, tiles, fullest, job_of, retries, log):
     """Submit :func:`.jobs.run_canopy` for up to twice as many tiles as there are other workers,
-    the fullest first; tile name -> future."""
+    the fullest first; ``job_of(tile)`` makes a tile's job; tile name -> future."""
     import uuid
 
     from .jobs import run_canopy
@@ -515,10 +515,7 @@ def _canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog, pa
     rest = sorted((t for t in tiles if t.name != fullest.name), key=lambda t: -t.expected_points)[:n]
     ahead = {}
     for t in rest:
-        job = PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
-                      horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
-                      model_path=model_path, chm=bool(chm))
-        ahead[t.name] = client.submit(run_canopy, job, key=f"grove-canopy-{t.name}-{run_id}",
+        ahead[t.name] = client.submit(run_canopy, job_of(t), key=f"grove-canopy-{t.name}-{run_id}",
                                       retries=retries, pure=False)
     if ahead and log is not None:
         log(f"Canopies of {len(ahead)} tile(s) computed while tile {fullest.name} sets the crown scale.")
@@ -542,6 +539,13 @@ def _palm_run(params, model_path, chm, folder, catalog, units, tiling, tiles, si
 def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, sig, csf_res,
                 cluster, client, mon, log, ahead):
     _check_memory("palm", tiles, tiling, worker_memory_limit(client), (params.resolution, csf_res))
+    anchor = _anchor(catalog, units)
+
+    def job_of(tile, params=params):
+        return PalmJob(tile=tile, folder=folder, signature=signature_of(sig, tile.name, bool(chm)),
+                       horizontal=units.horizontal, anchor=anchor, params=params,
+                       model_path=model_path, chm=bool(chm))
+
     first = {}
     estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
     if estimated:
@@ -561,16 +565,13 @@ def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, 
         if kept is not None:
             fields = kept.get("crown_scale")
         else:
-            job = PalmJob(tile=fullest, folder=folder, signature=signature_of(sig, fullest.name, bool(chm)),
-                          horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
-                          model_path=model_path, chm=bool(chm))
+            job = job_of(fullest)
             # meanwhile the other workers compute the canopies of the next fullest tiles (the
             # canopy does not depend on the crown scale); their tiles' jobs find them kept. They
             # are submitted after the fullest tile's job, which so takes the first free worker.
 
             def canopies_ahead():
-                ahead.update(_canopies_ahead(client, tiles, fullest, folder, sig, chm, units, catalog,
-                                             params, model_path, cluster.retries, log))
+                ahead.update(_canopies_ahead(client, tiles, fullest, job_of, cluster.retries, log))
 
             results, failed = run_tasks(client, {fullest.name: (run_job, job)}, cluster.retries,
                                         mon.sub(0.0, 0.1), on_submit=canopies_ahead)
@@ -594,10 +595,7 @@ def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, 
                 log(f"crown spacing {scale.spacing:.2f} m ("
                     + ("kept from the first run" if kept is not None else
                        f"estimated on tile {fullest.name}") + "), used by every tile")
-    jobs = [PalmJob(tile=t, folder=folder, signature=signature_of(sig, t.name, bool(chm)),
-                    horizontal=units.horizontal, anchor=_anchor(catalog, units), params=params,
-                    model_path=model_path, chm=bool(chm))
-            for t in tiles if t.name not in first]
+    jobs = [job_of(t, params) for t in tiles if t.name not in first]
     paths = [c.path for c in catalog.files] + [folder] + ([model_path] if model_path else [])
 
     def after(client, result, sub):

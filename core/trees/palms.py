@@ -509,9 +509,8 @@ def palm_canopy(xyz: np.ndarray, classification: np.ndarray,
             raise InputError.of("all_noise")
         check = params.terrain_check and isinstance(algorithm, CSF)
         pts = xyz[inc] if not inc.all() else xyz
-        lattice = None if anchor is None else tuple(float(a) - float(o) for a, o in zip(anchor, origin))
         gres = classify_ground(pts, algorithm, progress=mon.sub(0.1, 0.6 if check else 0.6875),
-                               is_cancelled=is_cancelled, origin=origin, lattice=lattice)
+                               is_cancelled=is_cancelled, origin=origin, anchor=anchor)
         cloth = np.asarray(gres.ground, dtype=bool)
         labels = cls.copy()
         labels[inc] = np.where(cloth, ground_codes[0], OFF_GROUND)
