@@ -220,6 +220,13 @@ POURING_PARAMS = [
                                        "Blob markers: Laplacian-of-Gaussian sigma as a fraction of the crown "
                                        "spacing (0 = off)"),
      0.0, 0.0, True, "marker_scale"),
+    ("ORPHAN_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
+                                          "Markers without a top: a marker this far from every top is "
+                                          "a tree (crown spacings; 0 = off)"),
+     0.0, 0.0, True, "orphan_distance"),
+    ("ORPHAN_DROP", QT_TRANSLATE_NOOP("GroveAlgorithm",
+                                      "Markers without a top: ... this far below the top beside it (m)"),
+     1.0, 0.0, True, "orphan_drop"),
 ]
 
 #: The names of POURING_PARAMS, in order.

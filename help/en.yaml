@@ -433,7 +433,14 @@ palminventory: >-
   narrow spear on top included. No merge of two groups that each hold a marker is made (by the top
   window, the prominence or the shape), so touching crowns stay apart and a young palm on the skirt
   of a taller neighbour keeps its top; where crowns interlock, the smoothed maxima vanish faster than
-  the crowns and the spacing is taken from the number of blobs when that is 13-30 % smaller. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
+  the crowns and the spacing is taken from the number of blobs when that is 13-30 % smaller. 0 = off.</dd><dt>Markers
+  without a top (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m)</dt><dd>A blob marker farther than
+  ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed canopy height model lies more than
+  ORPHAN_DROP (m) below the top of the crown segment holding it, becomes a palm of its own, and that
+  segment is shared between the two tops by distance: a palm between taller neighbours whose smoothed
+  surface rises all the way to a neighbour's top has no top of its own. Such a palm is placed at its
+  marker, which lies about 0.5 m (up to 1.3 m) downhill of its top. On the validation plantations it
+  cut the omissions from 78 to 59 and added one commission. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
   <i>GROUND_SOURCE</i> says where the ground came from (classes, csf or model); <i>TREE_COUNT</i>
@@ -521,7 +528,14 @@ pouringtrees: >-
   or a narrow spear on top included. No merge of two groups that each hold a marker is made (by the
   top window, the prominence or the shape), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
   spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. On the conifer
-  plots it changed nothing measurable, so it is off by default.</dd></dl><h3>Outputs</h3><p><b>Tree
+  plots it changed nothing measurable, so it is off by default.</dd><dt>Markers without a top
+  (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0 = off and 1 m)</dt><dd>With blob markers: a marker
+  farther than ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed CHM lies more than
+  ORPHAN_DROP (m) below the top of the segment holding it, becomes a tree of its own (a lower crown on
+  a taller neighbour's flank), placed at the marker. Palms 0.6 and 1 m. For narrow conifers a few
+  metres apart, MARKER_SCALE 0.2 with ORPHAN_DISTANCE 0.6 raised the recall on the UAS clips of
+  docs/accuracy.md from 0.80 to 0.91 (lidR's lmf(ws = 3): 0.88); on the NEON and MixedConifer
+  plots it changed the mapping accuracy by less than 0.01, so it is not the default.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of
   the unsmoothed CHM within the crown, m), <i>crown_area</i> (m², of the crown polygon), <i>crown_diameter</i>
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
@@ -776,7 +790,8 @@ palminventorytiles: >-
   MIN_BORDER_ANGLE default 60 degrees), the crown scale (SMOOTHING_SCALE default 0.12, DEFAULT_SPACING
   default 9 m, TOP_WINDOW default 0.25), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
-  default 0.6) and blob markers (MARKER_SCALE default 0.28; advanced)</dt><dd>As in
+  default 0.6), blob markers (MARKER_SCALE default 0.28) and markers without a top (ORPHAN_DISTANCE
+  default 0.6, ORPHAN_DROP default 1 m; advanced)</dt><dd>As in
   grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells

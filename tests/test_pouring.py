@@ -304,6 +304,55 @@ def test_two_blobs_are_never_merged_by_prominence():
     assert len(top) == 1 and merged == 1
 
 
+def test_a_marker_without_a_smoothed_top_becomes_a_tree():
+    """A 12 m palm 5.5 m from a 16 m one, on its flank: the smoothed surface has no maximum of its
+    own there (one tree without the rule), but the blob marker sees it (ORPHAN_DISTANCE)."""
+    from dataclasses import replace
+
+    P = core.trees.pouring
+    cell = 0.25
+    yy, xx = (np.mgrid[0:120, 0:160] + 0.5) * cell
+    tall = 16.0 - 0.9 * np.hypot(xx - 12.0, yy - 15.0)
+    young = 12.0 - 0.3 * np.hypot(xx - 17.5, yy - 15.0) ** 2
+    chm = np.maximum(np.maximum(tall, young), 0.0).astype(np.float32)
+    g = core.GridSpec(0.0, 30.0, cell, 160, 120)
+    scale = P.CrownScale(spacing=7.0, probe_sigma=1.26, n_maxima=0, canopy_area=np.nan,
+                         intercept=7.0, slope=0.0)
+    params = replace(core.PALM_PARAMS, crown_scale=scale)
+    assert params.orphan_distance == 0.6 and params.orphan_drop == 1.0
+    off = P.detect_trees(chm, g, replace(params, orphan_distance=0.0))
+    assert len(off) == 1 and off.n_markers == 2 and off.n_orphans == 0
+    det = P.detect_trees(chm, g, params)
+    assert len(det) == 2 and det.n_orphans == 1
+    young_tree = int(np.argmax(det.x))
+    # the marker's position: the blob sits 1.4 m downhill of the young palm's peak (17.5, 15)
+    assert np.hypot(det.x[young_tree] - 17.5, det.y[young_tree] - 15.0) < 1.5
+    assert abs(det.height[young_tree] - 12.0) < 0.2          # its own top, not the tall palm's
+    assert abs(det.height[1 - young_tree] - 15.84) < 0.01 and det.x[1 - young_tree] == off.x[0]
+    # the generic defaults have no markers, so no orphans
+    assert core.PouringParams().orphan_distance == 0.0
+
+
+def test_orphan_markers_need_a_drop_and_share_the_segment_by_distance():
+    P = core.trees.pouring
+    seg = np.ones((10, 20), np.int32)
+    top_rc = np.array([[5.5, 2.5]])
+    top_value = np.array([10.0])
+    s = np.full((10, 20), 9.0, np.float32)
+    markers = (np.array([5]), np.array([15]))               # 13 px from the top
+    s[5, 15] = 9.5                                           # 0.5 m below the top: part of it
+    assert not P._orphan_tops(seg, s, top_rc, top_value, markers, 6.0, 1.0)[3].any()
+    s[5, 15] = 8.5                                           # 1.5 m below: a tree of its own
+    seg2, rc2, tv2, orphan = P._orphan_tops(seg, s, top_rc, top_value, markers, 6.0, 1.0)
+    assert orphan.tolist() == [False, True] and tv2.tolist() == [10.0, 8.5]
+    assert rc2[1].tolist() == [5.5, 15.5]
+    # every cell goes to the nearer top: columns 0-8 to the first (2.5), 9-19 to the marker (15.5)
+    assert (seg2[:, :9] == 1).all() and (seg2[:, 9:] == 2).all() and (seg == 1).all()
+    # too near the top (within 6 px), though low enough: no orphan
+    s[5, 7] = 8.0
+    assert not P._orphan_tops(seg, s, top_rc, top_value, (np.array([5]), np.array([7])), 6.0, 1.0)[3].any()
+
+
 def test_palm_params_find_pitted_touching_crowns():
     chm, g, ref = _palm_grid()
     det = core.detect_trees(chm, g, core.PALM_PARAMS)

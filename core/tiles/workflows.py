@@ -199,8 +199,9 @@ def _check_folder(folder: str) -> str:
 
 
 #: in every run's signature: a folder that older tiles' code began is refused as another run's,
-#: not completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21)
-_METHOD = 2
+#: not completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21;
+#: 3: the palms' blob markers without a top become trees)
+_METHOD = 3
 
 
 def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, quantum_cells,

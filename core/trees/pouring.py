@@ -207,6 +207,14 @@ class PouringParams:
         a fraction of the crown spacing ``s``; a top-window or shape merge of
         two groups that each hold one of its maxima is refused.  Default 0
         (off); palms 0.28 (see :func:`blob_markers`).
+    orphan_distance, orphan_drop : float
+        A blob marker that lies farther than ``orphan_distance * s`` from
+        every top, where the smoothed CHM is more than ``orphan_drop`` (m)
+        below the top of the segment that holds it, becomes the top of a
+        tree of its own, and that segment is shared between its tops by
+        distance: a lower crown on the flank of a taller one, whose smoothed
+        surface has no maximum of its own.  Needs ``marker_scale``.  Default
+        0 (off) and 1 m; palms 0.6 and 1 m.
     top_depth : float
         The position of a tree is the centroid of its crown cells within this
         height (m) below its smoothed top, default 0.5 (palms 1.0).  0: the
@@ -246,6 +254,8 @@ class PouringParams:
     fragment_area: float = 0.0
     fragment_distance: float = 0.5
     marker_scale: float = 0.0
+    orphan_distance: float = 0.0
+    orphan_drop: float = 1.0
     top_depth: float = 0.5
     saddle_rise: float = 0.5
     radius_tolerance: float = 0.35
@@ -287,6 +297,10 @@ class PouringParams:
              "0 = off), e.g. 0.25 and 0.5"),
             (0 <= self.marker_scale <= 1,
              "MARKER_SCALE must be 0 (off) or a fraction of the crown spacing up to 1, e.g. 0.28"),
+            (0 <= self.orphan_distance <= 2,
+             "ORPHAN_DISTANCE must be 0 (off) or a fraction of the crown spacing up to 2, e.g. 0.6"),
+            (self.orphan_drop >= 0 and math.isfinite(self.orphan_drop),
+             "ORPHAN_DROP must be a non-negative number of metres, e.g. 1"),
             (self.top_depth >= 0, "TOP_DEPTH must not be negative"),
             (self.saddle_rise > 0, "SADDLE_RISE must be a positive number of metres, e.g. 0.5"),
             (self.radius_tolerance > 0, "RADIUS_TOLERANCE must be positive, e.g. 0.35"),
@@ -318,7 +332,8 @@ class PouringParams:
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
-                            fragment_distance=0.6, marker_scale=0.28, top_depth=0.75)
+                            fragment_distance=0.6, marker_scale=0.28, orphan_distance=0.6,
+                            top_depth=0.75)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
@@ -424,6 +439,9 @@ class TreeDetection:
         Maxima merged into a higher neighbour (prominence).
     n_markers : int
         Blob markers found (0 when ``marker_scale`` is off).
+    n_orphans : int
+        Trees whose top is a blob marker without a smoothed maximum near it
+        (``orphan_distance``).
     smoothing_window_used : float
         The Gaussian window (m, ``sigma = smoothing_window_used / 6``) that
         was used: ``SMOOTHING_USED`` of the algorithms.
@@ -448,6 +466,7 @@ class TreeDetection:
     n_merged: int = 0
     n_markers: int = 0
     smoothing_window_used: float = 0.0
+    n_orphans: int = 0
     crown_scale: Optional[CrownScale] = None
 
     def __len__(self) -> int:
@@ -1623,6 +1642,11 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         seg, top_rc, top_value, joined = _absorb_fragments(
             seg, top_rc, top_value, params.fragment_area * sp * sp, params.fragment_distance * sp)
         n_merged += joined
+    orphan = np.zeros(len(top_value), dtype=bool)
+    if params.orphan_distance > 0 and markers is not None and len(top_value):
+        seg, top_rc, top_value, orphan = _orphan_tops(
+            seg, smoothed, top_rc, top_value, markers, params.orphan_distance * scale.spacing / cell,
+            params.orphan_drop)
     n = len(top_value)
     R = int(params.n_rays)
     if n == 0:
@@ -1642,7 +1666,9 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         seg = lut[seg]
         top_rc = top_rc[order]
         top_value = top_value[order]
+        orphan = orphan[order]
     ids = np.arange(1, n + 1, dtype=np.int32)
+    marker_rc = top_rc[orphan]
     if params.top_depth > 0:
         if dtm is None:
             top_rc = _top_centroids(seg, smoothed, top_rc, top_value, params.top_depth)
@@ -1651,6 +1677,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             surf_top = _label_max(np.where(np.isfinite(surf), surf, -np.inf), seg, n)
             top_rc = _top_centroids(seg, surf, top_rc, surf_top, params.top_depth)
             del surf
+        top_rc[orphan] = marker_rc        # an orphan's top region is its segment's upper edge
 
     ray_params = params if rmax == params.max_crown_radius else _with_radius(params, rmax)
     radii_px, cut = _cast_rays(seg, smoothed, top_rc, ids, ray_params, cell, mon.sub(0.6, 0.75))
@@ -1683,7 +1710,62 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         crown_area=area, crown_diameter=2 * np.sqrt(area / np.pi), crowns=crowns,
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
         n_merged=int(n_merged), n_markers=int(n_markers), smoothing_window_used=float(size * cell),
-        crown_scale=scale)
+        crown_scale=scale, n_orphans=int(orphan.sum()))
+
+
+def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
+    """Markers farther than ``max_dist`` pixels from every top, and more than ``min_drop``
+    (m) below the top of the segment that holds them, become tops of their own.
+
+    The segment that holds such a marker is shared between its top and its
+    new tops, each cell going to the nearest.  Returns ``seg, top_rc,
+    top_value, orphan`` (``orphan`` marks the new tops, appended at the end).
+    """
+    from scipy import ndimage
+    from scipy.spatial import cKDTree
+
+    n = len(top_value)
+    mr, mc = (np.asarray(v, dtype=np.int64) for v in markers)
+    none = np.zeros(n, dtype=bool)
+    if not len(mr):
+        return seg, top_rc, top_value, none
+    host = seg[mr, mc]
+    pos = np.column_stack([mr + 0.5, mc + 0.5])
+    dist = cKDTree(top_rc).query(pos)[0]
+    hv = np.where(host > 0, top_value[np.maximum(host, 1) - 1], np.inf)
+    with np.errstate(invalid="ignore"):
+        low = hv - s[mr, mc] > min_drop
+    cand = np.flatnonzero((host > 0) & (dist > max_dist) & low)
+    if not len(cand):
+        return seg, top_rc, top_value, none
+    # the highest first; a candidate near an accepted one stays a part of it
+    cand = cand[np.argsort(-s[mr[cand], mc[cand]], kind="stable")]
+    taken = []
+    for k in cand:
+        if all((pos[k, 0] - pos[j, 0]) ** 2 + (pos[k, 1] - pos[j, 1]) ** 2 > max_dist ** 2
+               for j in taken):
+            taken.append(k)
+    taken = np.asarray(taken, dtype=np.int64)
+    new_id = {int(k): n + 1 + i for i, k in enumerate(taken)}
+    seg = seg.copy()
+    boxes = ndimage.find_objects(seg)
+    for sid in np.unique(host[taken]):
+        mine = taken[host[taken] == sid]
+        sl = boxes[sid - 1]
+        sub = seg[sl]
+        inside = sub == sid
+        rr, cc = np.nonzero(inside)
+        rr = rr + 0.5 + sl[0].start
+        cc = cc + 0.5 + sl[1].start
+        tops = np.vstack([top_rc[sid - 1], pos[mine]])
+        d2 = (rr[:, None] - tops[None, :, 0]) ** 2 + (cc[:, None] - tops[None, :, 1]) ** 2
+        owner = np.argmin(d2, axis=1)
+        labels = np.array([sid] + [new_id[int(k)] for k in mine], dtype=seg.dtype)
+        sub[inside] = labels[owner]
+    top_rc = np.vstack([top_rc, pos[taken]])
+    top_value = np.r_[top_value, s[mr[taken], mc[taken]].astype(np.float64)]
+    orphan = np.r_[none, np.ones(len(taken), dtype=bool)]
+    return seg, top_rc, top_value, orphan
 
 
 def _absorb_fragments(seg, top_rc, top_value, max_area, max_dist):
