@@ -217,7 +217,7 @@ class PouringParams:
         0 (off) and 1 m; palms 0.6 and 1 m.
     top_depth : float
         The position of a tree is the centroid of its crown cells within this
-        height (m) below its smoothed top, default 0.5 (palms 1.0).  0: the
+        height (m) below its smoothed top, default 0.5 (palms 0.75).  0: the
         highest cell.
     saddle_rise : float
         Rise (m) after a descent along a ray that marks a saddle, default 0.5.
