@@ -437,9 +437,10 @@ palminventory: >-
   without a top (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m)</dt><dd>A blob marker farther than
   ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed canopy height model lies more than
   ORPHAN_DROP (m) below the top of the crown segment holding it, becomes a palm of its own, and that
-  segment is shared between the two tops by distance: a palm between taller neighbours whose smoothed
+  segment is shared between its tops by distance: a palm between taller neighbours whose smoothed
   surface rises all the way to a neighbour's top has no top of its own. Such a palm is placed at its
-  marker, which lies about 0.5 m (up to 1.3 m) downhill of its top. On the validation plantations it
+  marker, which lies downhill of its top (0.5-0.6 m in the median, 1-1.3 m at the 90th percentile),
+  and its crown is cut short on the side of the taller neighbour. On the validation plantations it
   cut the omissions from 78 to 59 and added one commission. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.

@@ -351,6 +351,22 @@ def test_orphan_markers_need_a_drop_and_share_the_segment_by_distance():
     # too near the top (within 6 px), though low enough: no orphan
     s[5, 7] = 8.0
     assert not P._orphan_tops(seg, s, top_rc, top_value, (np.array([5]), np.array([7])), 6.0, 1.0)[3].any()
+    # two candidates within 6 px of each other: the higher one only; a third far off: a top too,
+    # and the segment is shared three ways; a marker outside every segment is ignored
+    seg[0, 0] = 0
+    s[5, 11] = 8.75
+    wide = np.ones((10, 30), np.int32)
+    wide[:, :20] = seg
+    sw = np.full((10, 30), 9.0, np.float32)
+    sw[:, :20] = s
+    sw[5, 27] = 8.0
+    markers = (np.array([5, 5, 5, 0]), np.array([15, 11, 27, 0]))
+    seg3, rc3, tv3, orphan = P._orphan_tops(np.where(wide > 0, 1, 0).astype(np.int32), sw, top_rc,
+                                            top_value, markers, 6.0, 1.0)
+    assert orphan.tolist() == [False, True, True] and tv3.tolist() == [10.0, 8.75, 8.0]
+    assert rc3[1:].tolist() == [[5.5, 11.5], [5.5, 27.5]]
+    assert (seg3[1:, :7] == 1).all() and (seg3[:, 7:19] == 2).all() and (seg3[:, 20:] == 3).all()
+    assert seg3[0, 0] == 0
 
 
 def test_palm_params_find_pitted_touching_crowns():

@@ -198,10 +198,10 @@ def _check_folder(folder: str) -> str:
     return folder
 
 
-#: in every run's signature: a folder that older tiles' code began is refused as another run's,
-#: not completed with tiles of another method (2: the cloths on the estate's lattice, 2026-12-21;
-#: 3: the palms' blob markers without a top become trees)
-_METHOD = 3
+#: in every run's signature, per kind of run: a folder that older tiles' code began is refused as
+#: another run's, not completed with tiles of another method (2: the cloths on the estate's
+#: lattice, 2026-12-21; palms 3: their blob markers without a top become trees)
+_METHOD = {"ground": 2, "orchard": 2, "palm": 3}
 
 
 def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, quantum_cells,
@@ -222,7 +222,7 @@ def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, q
     tiles = make_tiles(catalog, tiling, f)
     if not tiles:
         raise InputError("The inputs hold no points inside any tile. Check the files' headers.")
-    sig = signature_of(kind, params_sig, tiling, [c.token for c in catalog.files], _METHOD)
+    sig = signature_of(kind, params_sig, tiling, [c.token for c in catalog.files], _METHOD[kind])
     return folder, catalog, units, tiling, tiles, sig
 
 

@@ -466,8 +466,8 @@ class TreeDetection:
     n_merged: int = 0
     n_markers: int = 0
     smoothing_window_used: float = 0.0
-    n_orphans: int = 0
     crown_scale: Optional[CrownScale] = None
+    n_orphans: int = 0
 
     def __len__(self) -> int:
         return len(self.tree_id)
@@ -1738,13 +1738,15 @@ def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
     cand = np.flatnonzero((host > 0) & (dist > max_dist) & low)
     if not len(cand):
         return seg, top_rc, top_value, none
-    # the highest first; a candidate near an accepted one stays a part of it
+    # the highest first; a candidate within max_dist of an accepted one stays a part of it
     cand = cand[np.argsort(-s[mr[cand], mc[cand]], kind="stable")]
+    near = cKDTree(pos[cand]).query_ball_point(pos[cand], max_dist)
+    out = np.zeros(len(cand), dtype=bool)
     taken = []
-    for k in cand:
-        if all((pos[k, 0] - pos[j, 0]) ** 2 + (pos[k, 1] - pos[j, 1]) ** 2 > max_dist ** 2
-               for j in taken):
-            taken.append(k)
+    for i in range(len(cand)):
+        if not out[i]:
+            taken.append(cand[i])
+            out[near[i]] = True
     taken = np.asarray(taken, dtype=np.int64)
     new_id = {int(k): n + 1 + i for i, k in enumerate(taken)}
     seg = seg.copy()
