@@ -220,6 +220,10 @@ POURING_PARAMS = [
                                        "Blob markers: Laplacian-of-Gaussian sigma as a fraction of the crown "
                                        "spacing (0 = off)"),
      0.0, 0.0, True, "marker_scale"),
+    ("MIN_TOP_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
+                                           "Closest tops of two trees (crown spacings at their height; "
+                                           "0 = off)"),
+     0.0, 0.0, True, "min_top_distance"),
     ("ORPHAN_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                           "Markers without a top: a marker this far from every top is "
                                           "a tree (crown spacings; 0 = off)"),

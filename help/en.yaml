@@ -431,9 +431,13 @@ palminventory: >-
   Gaussian of the canopy height model at sigma = MARKER_SCALE times <i>s</i> (about the crown radius over
   the square root of 2) mark crowns: such a blob holds a whole crown, arches round a central pit or a
   narrow spear on top included. No merge of two groups that each hold a marker is made (by the top
-  window, the prominence or the shape), so touching crowns stay apart and a young palm on the skirt
+  window, the prominence or the shape; only MIN_TOP_DISTANCE below overrides it), so touching crowns stay apart and a young palm on the skirt
   of a taller neighbour keeps its top; where crowns interlock, the smoothed maxima vanish faster than
-  the crowns and the spacing is taken from the number of blobs when that is 13-30 % smaller. 0 = off.</dd><dt>Markers
+  the crowns and the spacing is taken from the number of blobs when that is 13-30 % smaller. 0 = off.</dd><dt>Closest
+  tops of two trees (MIN_TOP_DISTANCE; advanced, default 0.35)</dt><dd>Two tops closer than MIN_TOP_DISTANCE
+  times <i>s(h)</i> at the lower one's height are one palm, the lower joining the higher, even when each
+  holds a blob marker: a wide crown can give two blobs 2-3 m apart, while on the tuning plantations
+  no two neighbouring palms stood closer than 0.42 <i>s(h)</i>. 0 = off.</dd><dt>Markers
   without a top (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m)</dt><dd>A blob marker farther than
   ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed canopy height model lies more than
   ORPHAN_DROP (m) below the top of the crown segment holding it, becomes a palm of its own, and that
@@ -527,9 +531,12 @@ pouringtrees: >-
   Laplacian of Gaussian of the CHM at sigma = MARKER_SCALE times <i>s</i> mark crowns: at about the
   crown radius over the square root of 2 such a blob holds a whole crown, arches round a central pit
   or a narrow spear on top included. No merge of two groups that each hold a marker is made (by the
-  top window, the prominence or the shape), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
+  top window, the prominence or the shape; only MIN_TOP_DISTANCE overrides it), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
   spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. On the conifer
-  plots it changed nothing measurable, so it is off by default.</dd><dt>Markers without a top
+  plots it changed nothing measurable, so it is off by default.</dd><dt>Closest tops of two trees
+  (MIN_TOP_DISTANCE; advanced, default 0 = off)</dt><dd>Two tops closer than MIN_TOP_DISTANCE times
+  <i>s(h)</i> at the lower one's height are one tree, even when each holds a blob marker. Palms
+  0.35.</dd><dt>Markers without a top
   (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0 = off and 1 m)</dt><dd>With blob markers: a marker
   farther than ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed CHM lies more than
   ORPHAN_DROP (m) below the top of the segment holding it, becomes a tree of its own (a lower crown on
@@ -791,8 +798,9 @@ palminventorytiles: >-
   MIN_BORDER_ANGLE default 60 degrees), the crown scale (SMOOTHING_SCALE default 0.12, DEFAULT_SPACING
   default 9 m, TOP_WINDOW default 0.25), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
-  default 0.6), blob markers (MARKER_SCALE default 0.28) and markers without a top (ORPHAN_DISTANCE
-  default 0.6, ORPHAN_DROP default 1 m; advanced)</dt><dd>As in
+  default 0.6), blob markers (MARKER_SCALE default 0.28), the closest tops of two trees
+  (MIN_TOP_DISTANCE default 0.35) and markers without a top (ORPHAN_DISTANCE default 0.6,
+  ORPHAN_DROP default 1 m; advanced)</dt><dd>As in
   grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells

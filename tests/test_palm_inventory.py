@@ -256,7 +256,8 @@ def test_model_file_loads(grove_processing):
     src = pour.parameterSources()
     assert src["MERGE_DISTANCE"][0].staticValue() == PALM_PARAMS.merge_distance
     assert src["MARKER_SCALE"][0].staticValue() == PALM_PARAMS.marker_scale
-    assert PALM_PARAMS.orphan_distance > 0
+    assert PALM_PARAMS.orphan_distance > 0 and PALM_PARAMS.min_top_distance > 0
+    assert src["MIN_TOP_DISTANCE"][0].staticValue() == PALM_PARAMS.min_top_distance
     assert src["ORPHAN_DISTANCE"][0].staticValue() == PALM_PARAMS.orphan_distance
     assert src["ORPHAN_DROP"][0].staticValue() == PALM_PARAMS.orphan_drop
     assert src["SHAPE_MERGE"][0].staticValue() == PALM_PARAMS.shape_merge

@@ -369,6 +369,25 @@ def test_orphan_markers_need_a_drop_and_share_the_segment_by_distance():
     assert seg3[0, 0] == 0
 
 
+def test_tops_closer_than_the_floor_are_one_tree():
+    """MIN_TOP_DISTANCE: a top within the floor of a higher one joins it (chains join the highest);
+    the floor is taken at the lower top's height."""
+    P = core.trees.pouring
+    seg = np.zeros((4, 40), np.int32)
+    for k, c0 in enumerate((0, 8, 12, 30)):
+        seg[:, c0:c0 + 4] = k + 1
+    top_rc = np.array([[2.0, 2.0], [2.0, 10.0], [2.0, 14.0], [2.0, 32.0]])
+    top_value = np.array([9.0, 12.0, 10.0, 11.0])
+    # 8 px apart (tops 1 and 2), 4 px (2 and 3), 18 px (3 and 4); floor 5 px, 9 px below 9.5 m
+    floor = lambda h: np.where(np.asarray(h) < 9.5, 9.0, 5.0)  # noqa: E731
+    seg2, rc2, tv2, joined = P._merge_close_tops(seg, top_rc, top_value, floor)
+    assert joined == 2 and tv2.tolist() == [12.0, 11.0] and rc2.tolist() == [[2.0, 10.0], [2.0, 32.0]]
+    assert (seg2[:, :4] == 1).all() and (seg2[:, 8:16] == 1).all() and (seg2[:, 30:34] == 2).all()
+    assert (seg2[:, 4:8] == 0).all() and (seg2[:, 16:30] == 0).all()
+    # a floor of 3 px joins nothing
+    assert P._merge_close_tops(seg, top_rc, top_value, lambda h: 3.0 + 0 * np.asarray(h))[3] == 0
+
+
 def test_palm_params_find_pitted_touching_crowns():
     chm, g, ref = _palm_grid()
     det = core.detect_trees(chm, g, core.PALM_PARAMS)

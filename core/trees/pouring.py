@@ -207,6 +207,11 @@ class PouringParams:
         a fraction of the crown spacing ``s``; a top-window or shape merge of
         two groups that each hold one of its maxima is refused.  Default 0
         (off); palms 0.28 (see :func:`blob_markers`).
+    min_top_distance : float
+        Two tops closer than ``min_top_distance * s(h)`` (``h`` the lower
+        top's smoothed height) are one tree, the lower joining the higher,
+        even when both hold a blob marker: the two blobs of one wide crown.
+        Default 0 (off); palms 0.35.
     orphan_distance, orphan_drop : float
         A blob marker that lies farther than ``orphan_distance * s`` from
         every top, where the smoothed CHM is more than ``orphan_drop`` (m)
@@ -254,6 +259,7 @@ class PouringParams:
     fragment_area: float = 0.0
     fragment_distance: float = 0.5
     marker_scale: float = 0.0
+    min_top_distance: float = 0.0
     orphan_distance: float = 0.0
     orphan_drop: float = 1.0
     top_depth: float = 0.5
@@ -297,6 +303,8 @@ class PouringParams:
              "0 = off), e.g. 0.25 and 0.5"),
             (0 <= self.marker_scale <= 1,
              "MARKER_SCALE must be 0 (off) or a fraction of the crown spacing up to 1, e.g. 0.28"),
+            (0 <= self.min_top_distance <= 1,
+             "MIN_TOP_DISTANCE must be 0 (off) or a fraction of the crown spacing up to 1, e.g. 0.35"),
             (0 <= self.orphan_distance <= 2,
              "ORPHAN_DISTANCE must be 0 (off) or a fraction of the crown spacing up to 2, e.g. 0.6"),
             (self.orphan_drop >= 0 and math.isfinite(self.orphan_drop),
@@ -332,8 +340,8 @@ class PouringParams:
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
-                            fragment_distance=0.6, marker_scale=0.28, orphan_distance=0.6,
-                            top_depth=0.75)
+                            fragment_distance=0.6, marker_scale=0.28, min_top_distance=0.35,
+                            orphan_distance=0.6, top_depth=0.75)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
@@ -1642,6 +1650,10 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         seg, top_rc, top_value, joined = _absorb_fragments(
             seg, top_rc, top_value, params.fragment_area * sp * sp, params.fragment_distance * sp)
         n_merged += joined
+    if params.min_top_distance > 0 and scale is not None and scale.valid and len(top_value) > 1:
+        seg, top_rc, top_value, joined = _merge_close_tops(
+            seg, top_rc, top_value, lambda h: params.min_top_distance * scale.spacing_at(h) / cell)
+        n_merged += joined
     orphan = np.zeros(len(top_value), dtype=bool)
     if params.orphan_distance > 0 and markers is not None and len(top_value):
         seg, top_rc, top_value, orphan = _orphan_tops(
@@ -1711,6 +1723,45 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
         n_merged=int(n_merged), n_markers=int(n_markers), smoothing_window_used=float(size * cell),
         crown_scale=scale, n_orphans=int(orphan.sum()))
+
+
+def _merge_close_tops(seg, top_rc, top_value, limit_px):
+    """Join every top that lies closer than ``limit_px(h)`` (pixels, ``h`` the lower top's
+    smoothed height) to a higher top into the highest of its group; returns n joined."""
+    from scipy.spatial import cKDTree
+
+    n = len(top_value)
+    lim = np.asarray(limit_px(top_value), dtype=np.float64) * np.ones(n)
+    pairs = cKDTree(top_rc).query_pairs(float(lim.max()), output_type="ndarray")
+    if not len(pairs):
+        return seg, top_rc, top_value, 0
+    i, j = pairs[:, 0], pairs[:, 1]
+    low = np.where(top_value[i] < top_value[j], i, j)
+    d = np.hypot(*(top_rc[i] - top_rc[j]).T)
+    pairs = pairs[d < lim[low]]
+    if not len(pairs):
+        return seg, top_rc, top_value, 0
+    root = np.arange(n)
+
+    def find(a):
+        while root[a] != a:
+            root[a] = root[root[a]]
+            a = root[a]
+        return a
+
+    for a, b in pairs.tolist():
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            if top_value[ra] >= top_value[rb]:
+                root[rb] = ra
+            else:
+                root[ra] = rb
+    roots = np.array([find(a) for a in range(n)])
+    keep = roots == np.arange(n)
+    new_id = np.zeros(n + 1, dtype=np.int32)
+    new_id[np.flatnonzero(keep) + 1] = np.arange(1, keep.sum() + 1, dtype=np.int32)
+    lut = np.r_[0, new_id[roots + 1]].astype(np.int32)
+    return lut[seg], top_rc[keep], top_value[keep], int(n - keep.sum())
 
 
 def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
