@@ -327,7 +327,7 @@ def test_a_marker_without_a_smoothed_top_becomes_a_tree():
     young_tree = int(np.argmax(det.x))
     # the marker's position: the blob sits 1.4 m downhill of the young palm's peak (17.5, 15)
     assert np.hypot(det.x[young_tree] - 17.5, det.y[young_tree] - 15.0) < 1.5
-    assert abs(det.height[young_tree] - 12.0) < 0.2          # its own top, not the tall palm's
+    assert abs(det.height[young_tree] - 12.0) < 0.05         # its own top, not the tall palm's
     assert abs(det.height[1 - young_tree] - 15.84) < 0.01 and det.x[1 - young_tree] == off.x[0]
     # the generic defaults have no markers, so no orphans
     assert core.PouringParams().orphan_distance == 0.0

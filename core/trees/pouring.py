@@ -1700,6 +1700,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
     else:
         # without correction the border is the first exit from the segment
         radii_px2, changed = radii_px, np.zeros(radii_px.shape, bool)
+    share = seg
     seg = _clip_segments(seg, top_rc, radii_px2, mon.sub(0.75, 0.95))
 
     heights = _label_max(np.where(np.isfinite(chm), chm, -np.inf), seg, n)
@@ -1707,6 +1708,10 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
     tc = np.clip(np.floor(top_rc[:, 1]).astype(np.int64), 0, grid.width - 1)
     at_top = chm[tr, tc].astype(np.float64)
     heights = np.where(np.isfinite(heights), heights, at_top)
+    if orphan.any():   # its crown is cut short towards the taller neighbour, its top near the marker
+        heights[orphan] = _near_max(chm, share, top_rc[orphan], np.flatnonzero(orphan) + 1,
+                                    _ORPHAN_HEIGHT_RADIUS * scale.spacing / cell, heights[orphan])
+    del share
 
     ang = 2 * np.pi * np.arange(R) / R
     radii_m = radii_px2 * cell
@@ -1723,6 +1728,27 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
         n_merged=int(n_merged), n_markers=int(n_markers), smoothing_window_used=float(size * cell),
         crown_scale=scale, n_orphans=int(orphan.sum()))
+
+
+#: an orphan's height: the highest CHM cell of its share of the segment within this many crown
+#: spacings of its marker (tuning seeds: p90 |dh| of the orphans 1.6-1.9 m -> 0.95 m)
+_ORPHAN_HEIGHT_RADIUS = 0.2
+
+
+def _near_max(chm, seg, rc, ids, radius, default):
+    """The highest CHM cell of each segment within ``radius`` pixels of ``rc``."""
+    H, W = seg.shape
+    out = np.array(default, dtype=np.float64)
+    w = int(math.ceil(radius))
+    for k, (r, c) in enumerate(rc):
+        r0, c0 = int(r), int(c)
+        sl = (slice(max(0, r0 - w), min(H, r0 + w + 1)), slice(max(0, c0 - w), min(W, c0 + w + 1)))
+        rr, cc = np.mgrid[sl[0], sl[1]]
+        ok = (seg[sl] == ids[k]) & ((rr + 0.5 - r) ** 2 + (cc + 0.5 - c) ** 2 <= radius ** 2)
+        v = np.where(ok & np.isfinite(chm[sl]), chm[sl], -np.inf)
+        if np.isfinite(v.max()):
+            out[k] = float(v.max())
+    return out
 
 
 def _merge_close_tops(seg, top_rc, top_value, limit_px):
