@@ -5,7 +5,9 @@ on) and lidR's MixedConifer (its ``treeID`` segmentation; GPL-3, read from ../sh
 only).  The CHM is ``grove:canopyheight``'s (0.25 m); Grove runs ``grove:pouringtrees``'s
 defaults; the baseline is ``locate_trees(chm, lmf(ws = 3, hmin = 2))`` on the raw CHM.
 Measured (docs/accuracy.md): NEON 0.279 against 0.256, MixedConifer 0.678 against 0.647.
-The issue's target (+0.05) is not met; these tests hold the margin that is.
+The issue's target (+0.05) is not met; these tests hold the margin that is.  The UAS PNW
+clips (CC0, field-surveyed conifers) hold the conifer option's recall (a regression test: it
+was chosen on them).
 """
 
 import csv
@@ -82,3 +84,62 @@ def test_mixed_conifer_beats_lmf(shared_data):
     print(f"\nMixedConifer: Grove MA {grove_ma:.3f}, lmf(ws = 3) {lmf_ma:.3f}")
     assert grove_ma >= lmf_ma + 0.02
     assert grove_ma == pytest.approx(0.678, abs=0.01)
+
+
+def _uas_plots(base):
+    """``[(chm, grid, ref_xy)]`` per plot of the UAS PNW clips: the clips' points minus the plot's
+    DTM, highest per 0.25 m cell, small gaps between returns filled by ring means; reference:
+    the analysts' averaged tops of the clipped trees (recall only: neighbours are cut)."""
+    from osgeo import gdal
+    from scipy import ndimage
+
+    rows = list(csv.DictReader(open(os.path.join(base, "TreeData.csv"))))
+    clips = sorted(os.listdir(os.path.join(base, "clips")))
+    plots = []
+    for plot in sorted({int(c.split("_")[1]) for c in clips}):
+        mine = [c for c in clips if int(c.split("_")[1]) == plot]
+        ref = np.array([(float(r["aveTopX"]), float(r["aveTopY"])) for r in rows
+                        if int(r["Plot_Number"]) == plot and f"Plot_{plot}_Tree_{r['Tag_Num']}.laz" in mine])
+        xyz = np.concatenate([core.read_cloud(os.path.join(base, "clips", c)).xyz(local=False) for c in mine])
+        ds = gdal.Open(os.path.join(base, f"Plot_{plot}_ground.tif"))
+        band = ds.GetRasterBand(1)
+        dtm = band.ReadAsArray().astype(np.float64)
+        if band.GetNoDataValue() is not None:
+            dtm[dtm == band.GetNoDataValue()] = np.nan
+        x0, dx, _, y1, _, _ = ds.GetGeoTransform()
+        col = np.floor((xyz[:, 0] - x0) / dx).astype(int)
+        row = np.floor((y1 - xyz[:, 1]) / dx).astype(int)
+        ok = (row >= 0) & (row < dtm.shape[0]) & (col >= 0) & (col < dtm.shape[1])
+        xyz = xyz[ok]
+        xyz[:, 2] -= dtm[row[ok], col[ok]]
+        gx, gy = math.floor(xyz[:, 0].min()), math.ceil(xyz[:, 1].max())
+        grid = core.GridSpec(float(gx), float(gy), 0.25, int(math.ceil((xyz[:, 0].max() - gx) / 0.25)) + 1,
+                             int(math.ceil((gy - xyz[:, 1].min()) / 0.25)) + 1)
+        chm = core.trees.rasterize_max(xyz[:, 0], xyz[:, 1], xyz[:, 2], grid)
+        occupied = np.isfinite(chm)
+        chm = core.trees.fill_gaps(chm, ndimage.binary_dilation(occupied, iterations=3) & ~occupied)
+        plots.append((np.maximum(chm, 0).astype(np.float32), grid, ref))
+    return plots
+
+
+def test_uas_conifers_with_markers_beat_lmf(shared_data):
+    """The UAS PNW clips (CC0; tall narrow conifers a few metres apart): the generic defaults
+    miss the trees that the top window merges (recall 0.80 against lmf's 0.88); blob markers
+    with markers without a top (MARKER_SCALE 0.2, ORPHAN_DISTANCE 0.6, chosen on these clips,
+    so this is a regression test, not a validation) find 0.91 (docs/accuracy.md)."""
+    plots = _uas_plots(os.path.join(shared_data, "trees", "uas_pnw"))
+    conifers = core.PouringParams(marker_scale=0.2, orphan_distance=0.6)
+    found = {"defaults": 0, "conifers": 0, "lmf": 0}
+    n_ref = 0
+    for chm, grid, ref in plots:
+        n_ref += len(ref)
+        for name, params in (("defaults", core.PouringParams()), ("conifers", conifers)):
+            det = core.detect_trees(chm, grid, params)
+            found[name] += core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0).detected
+        found["lmf"] += core.match_trees(ref, lmf(chm, grid), 2.0).detected
+    recall = {k: v / n_ref for k, v in found.items()}
+    print(f"\nUAS clips ({n_ref} trees), recall: {recall}")
+    assert len(plots) >= 4 and n_ref >= 100
+    assert recall["defaults"] == pytest.approx(0.796, abs=0.01)
+    assert recall["conifers"] == pytest.approx(0.907, abs=0.01)
+    assert recall["conifers"] >= recall["lmf"] + 0.02
