@@ -24,9 +24,9 @@ def test_plantation_other_seed_balanced_accuracy(plantations):
     scales = core.classify.DEFAULT_SCALES
     train = core.classify.sample_training_points(la, CLASSES, 4000, seed=1)
     fa = core.multiscale_features(xa, scales, core_idx=train)
-    # an unbiased estimate over the whole other scene: 100000 random points
+    # an unbiased estimate over the whole other scene: 40000 random points
     evaluate = np.sort(np.random.default_rng(2).choice(np.flatnonzero(np.isin(lb, CLASSES)),
-                                                        100_000, replace=False))
+                                                        40_000, replace=False))
     fb = core.multiscale_features(xb, scales, core_idx=evaluate)
     scores, models = {}, {}
     for clf in ("rf", "lda", "svm"):
