@@ -90,7 +90,7 @@ def _uas_plots(base):
     """``[(chm, grid, ref_xy)]`` per plot of the UAS PNW clips: the clips' points minus the plot's
     DTM, highest per 0.25 m cell, small gaps between returns filled by ring means; reference:
     the analysts' averaged tops of the clipped trees (recall only: neighbours are cut)."""
-    from osgeo import gdal
+    from grove.core.io.raster import read_raster
     from scipy import ndimage
 
     rows = list(csv.DictReader(open(os.path.join(base, "TreeData.csv"))))
@@ -101,12 +101,7 @@ def _uas_plots(base):
         ref = np.array([(float(r["aveTopX"]), float(r["aveTopY"])) for r in rows
                         if int(r["Plot_Number"]) == plot and f"Plot_{plot}_Tree_{r['Tag_Num']}.laz" in mine])
         xyz = np.concatenate([core.read_cloud(os.path.join(base, "clips", c)).xyz(local=False) for c in mine])
-        ds = gdal.Open(os.path.join(base, f"Plot_{plot}_ground.tif"))
-        band = ds.GetRasterBand(1)
-        dtm = band.ReadAsArray().astype(np.float64)
-        if band.GetNoDataValue() is not None:
-            dtm[dtm == band.GetNoDataValue()] = np.nan
-        x0, dx, _, y1, _, _ = ds.GetGeoTransform()
+        dtm, (x0, dx, _, y1, _, _), _wkt = read_raster(os.path.join(base, f"Plot_{plot}_ground.tif"))
         col = np.floor((xyz[:, 0] - x0) / dx).astype(int)
         row = np.floor((y1 - xyz[:, 1]) / dx).astype(int)
         ok = (row >= 0) & (row < dtm.shape[0]) & (col >= 0) & (col < dtm.shape[1])

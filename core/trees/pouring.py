@@ -1754,39 +1754,36 @@ def _near_max(chm, seg, rc, ids, radius, default):
 def _merge_close_tops(seg, top_rc, top_value, limit_px):
     """Join every top that lies closer than ``limit_px(h)`` (pixels, ``h`` the lower top's
     smoothed height) to a higher top into the highest of its group; returns n joined."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
 
     n = len(top_value)
-    lim = np.asarray(limit_px(top_value), dtype=np.float64) * np.ones(n)
+    lim = np.broadcast_to(np.asarray(limit_px(top_value), dtype=np.float64), (n,))
     pairs = cKDTree(top_rc).query_pairs(float(lim.max()), output_type="ndarray")
+    if len(pairs):
+        i, j = pairs[:, 0], pairs[:, 1]
+        low = np.where(top_value[i] < top_value[j], i, j)
+        pairs = pairs[np.hypot(*(top_rc[i] - top_rc[j]).T) < lim[low]]
     if not len(pairs):
         return seg, top_rc, top_value, 0
-    i, j = pairs[:, 0], pairs[:, 1]
-    low = np.where(top_value[i] < top_value[j], i, j)
-    d = np.hypot(*(top_rc[i] - top_rc[j]).T)
-    pairs = pairs[d < lim[low]]
-    if not len(pairs):
-        return seg, top_rc, top_value, 0
-    root = np.arange(n)
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, comp = connected_components(graph, directed=False)
+    order = np.lexsort((-top_value, comp))               # per group, its highest top first
+    first = np.r_[True, comp[order][1:] != comp[order][:-1]]
+    highest = np.empty(comp.max() + 1, dtype=np.int64)
+    highest[comp[order][first]] = order[first]
+    return _join_tops(seg, top_rc, top_value, highest[comp])
 
-    def find(a):
-        while root[a] != a:
-            root[a] = root[root[a]]
-            a = root[a]
-        return a
 
-    for a, b in pairs.tolist():
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            if top_value[ra] >= top_value[rb]:
-                root[rb] = ra
-            else:
-                root[ra] = rb
-    roots = np.array([find(a) for a in range(n)])
-    keep = roots == np.arange(n)
-    new_id = np.zeros(n + 1, dtype=np.int32)
-    new_id[np.flatnonzero(keep) + 1] = np.arange(1, keep.sum() + 1, dtype=np.int32)
-    lut = np.r_[0, new_id[roots + 1]].astype(np.int32)
+def _join_tops(seg, top_rc, top_value, root):
+    """Hand every top's cells to top ``root[i]`` (a top that keeps its own has ``root[i] == i``)
+    and drop the joined tops; returns ``seg, top_rc, top_value, n joined``."""
+    n = len(top_value)
+    keep = root == np.arange(n)
+    new_id = np.zeros(n, dtype=np.int32)
+    new_id[keep] = np.arange(1, keep.sum() + 1, dtype=np.int32)
+    lut = np.r_[0, new_id[root]].astype(np.int32)
     return lut[seg], top_rc[keep], top_value[keep], int(n - keep.sum())
 
 
@@ -1870,14 +1867,9 @@ def _absorb_fragments(seg, top_rc, top_value, max_area, max_dist):
     join = target >= 0
     if not join.any():
         return seg, top_rc, top_value, 0
-    lut = np.arange(n + 1, dtype=np.int64)
-    lut[small[join] + 1] = target[join] + 1
-    keep = np.ones(n, bool)
-    keep[small[join]] = False
-    new_id = np.zeros(n + 1, dtype=np.int32)
-    new_id[np.flatnonzero(keep) + 1] = np.arange(1, keep.sum() + 1, dtype=np.int32)
-    seg = new_id[lut[seg]]
-    return seg, top_rc[keep], top_value[keep], int(join.sum())
+    root = np.arange(n)
+    root[small[join]] = target[join]          # a fragment joins a large crown, which stays
+    return _join_tops(seg, top_rc, top_value, root)
 
 
 def _with_radius(params, rmax):
