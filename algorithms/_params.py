@@ -193,7 +193,7 @@ POURING_PARAMS = [
      0.01, True, "radius_tolerance"),
     ("MIN_BORDER_ANGLE", QT_TRANSLATE_NOOP("GroveAlgorithm", "Ray correction: sharpest border angle (degrees)"),
      60.0, 0.0, True, "min_border_angle"),
-    # the crown scale (automatic values; used only when something is automatic)
+    # the crown scale (used by the blob markers and whatever is automatic)
     ("SMOOTHING_SCALE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                           "Automatic smoothing: sigma as a fraction of the crown spacing"),
      0.08, 0.01, True, "smoothing_scale"),
@@ -219,7 +219,7 @@ POURING_PARAMS = [
     ("MARKER_SCALE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                        "Blob markers: Laplacian-of-Gaussian sigma as a fraction of the crown "
                                        "spacing (0 = off)"),
-     0.0, 0.0, True, "marker_scale"),
+     0.25, 0.0, True, "marker_scale"),
     ("MIN_TOP_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                            "Closest tops of two trees (crown spacings at their height; "
                                            "0 = off)"),
@@ -227,7 +227,7 @@ POURING_PARAMS = [
     ("ORPHAN_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                           "Markers without a top: a marker this far from every top is "
                                           "a tree (crown spacings; 0 = off)"),
-     0.0, 0.0, True, "orphan_distance"),
+     0.6, 0.0, True, "orphan_distance"),
     ("ORPHAN_DROP", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                       "Markers without a top: ... this far below the top beside it (m)"),
      1.0, 0.0, True, "orphan_drop"),

@@ -44,6 +44,7 @@ import math
 import os
 import sys
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -298,10 +299,16 @@ def real(log, factor=1, groups=None):
     from grove import core
 
     groups = real_plots() if groups is None else groups
+    plain = core.PouringParams(marker_scale=0.0, orphan_distance=0.0)
     methods = {"Grove (pouringtrees defaults)": lambda c, g: _xyh(core.detect_trees(c, g, core.PouringParams())),
-               # the default before 0.1.0: a window of 11 pixels, whatever the cell size
-               "Grove, 11 px window (before)": lambda c, g: _xyh(core.detect_trees(
-                   c, g, core.PouringParams(smoothing_window=11 * g.cell)))}
+               # the defaults before the blob markers (session 15)
+               "Grove without blob markers (before)": lambda c, g: _xyh(core.detect_trees(c, g, plain)),
+               # the default before 0.1.0: a window of 11 pixels, whatever the cell size, no markers
+               "Grove, 11 px window, no markers (before)": lambda c, g: _xyh(core.detect_trees(
+                   c, g, replace(plain, smoothing_window=11 * g.cell))),
+               # the option for narrow conifers a few metres apart (docs/accuracy.md)
+               "Grove, conifer option (MARKER_SCALE 0.2)": lambda c, g: _xyh(core.detect_trees(
+                   c, g, core.PouringParams(marker_scale=0.2)))}
     for v in lidr_lmf.VARIANTS:
         methods[v] = (lambda v: lambda c, g: lidr_lmf.run_variant(v, c, g))(v)
     res = []

@@ -289,16 +289,20 @@ def _speed_child(which, path):
     grid = core.GridSpec(*[float(v) for v in data["grid"][:3]], int(data["grid"][3]), int(data["grid"][4]))
     base = _hwm_mb()
     t0 = time.perf_counter()
+    params = {"palm": core.PALM_PARAMS, "generic": core.PouringParams(),
+              # the generic defaults before the blob markers (session 15)
+              "generic_plain": core.PouringParams(marker_scale=0.0, orphan_distance=0.0)}
     if which == "lmf":
         n = len(lmf(chm, grid, core.PALM_PARAMS.smoothing_window / grid.cell)[0])
     else:
-        n = len(core.detect_trees(chm, grid, core.PALM_PARAMS if which == "palm" else core.PouringParams()))
+        n = len(core.detect_trees(chm, grid, params[which]))
     dt = time.perf_counter() - t0
     peak = _hwm_mb()
     print(json.dumps({"trees": n, "time_s": dt, "peak_mb": peak, "input_mb": base}))
 
 
-def speed():
+def speed(repeat=1):
+    """Each method in its own process, ``repeat`` alternating rounds; the median time per method."""
     import tempfile
 
     chm, grid, n = make_chm()
@@ -306,13 +310,18 @@ def speed():
         path = os.path.join(d, "chm.npz")
         np.savez(path, chm=chm, grid=np.array([grid.xmin, grid.ymax, grid.cell, grid.width, grid.height]))
         out = {"cells": grid.width * grid.height, "crowns": n}
-        for which in ("palm", "generic", "lmf"):
-            proc = subprocess.run([sys.executable, __file__, "--speed-child", which, path],
-                                  capture_output=True, text=True, check=True)
-            out[which] = json.loads(proc.stdout.strip().splitlines()[-1])
-            print(f"  {which}: {out[which]['trees']} trees in {out[which]['time_s']:.1f} s, peak RSS "
-                  f"{out[which]['peak_mb']:.0f} MB (of which {out[which]['input_mb']:.0f} MB before)",
-                  flush=True)
+        runs = {}
+        for _ in range(repeat):
+            for which in ("palm", "generic", "generic_plain", "lmf"):
+                proc = subprocess.run([sys.executable, __file__, "--speed-child", which, path],
+                                      capture_output=True, text=True, check=True)
+                r = json.loads(proc.stdout.strip().splitlines()[-1])
+                runs.setdefault(which, []).append(r)
+                print(f"  {which}: {r['trees']} trees in {r['time_s']:.1f} s, peak RSS "
+                      f"{r['peak_mb']:.0f} MB (of which {r['input_mb']:.0f} MB before)", flush=True)
+        for which, rs in runs.items():
+            out[which] = dict(rs[0], time_s=float(np.median([r["time_s"] for r in rs])),
+                              times_s=[r["time_s"] for r in rs], peak_mb=max(r["peak_mb"] for r in rs))
     return out
 
 
@@ -320,12 +329,23 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--json", help="also write the results to this JSON file")
+    ap.add_argument("--speed-only", action="store_true", help="section 4 only")
+    ap.add_argument("--repeat", type=int, default=1, help="section 4: alternating rounds (median)")
     ap.add_argument("--speed-child", nargs=2, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.speed_child:
         _speed_child(*args.speed_child)
         return 0
     results = {}
+    if args.speed_only:
+        results["speed"] = s = speed(args.repeat)
+        print(f"  median ratios to LMF: palm {s['palm']['time_s'] / s['lmf']['time_s']:.2f}, generic "
+              f"{s['generic']['time_s'] / s['lmf']['time_s']:.2f}, generic without markers "
+              f"{s['generic_plain']['time_s'] / s['lmf']['time_s']:.2f}")
+        if args.json:
+            with open(args.json, "w") as fh:
+                json.dump(results, fh, indent=1, default=float)
+        return 0
     print("1. Generated plantations (palm inventory chain)")
     results["plantations"] = plantations((0, 1) if args.quick else (0, 1, 2, 3),
                                          100.0 if args.quick else 200.0)
@@ -340,7 +360,7 @@ def main(argv=None):
     results["real"] = real_data()
     if not args.quick:
         print("4. Speed and memory: 100 ha CHM at 0.25 m")
-        results["speed"] = speed()
+        results["speed"] = speed(args.repeat)
         s = results["speed"]
         print(f"  ratio Grove (palm) / LMF time: {s['palm']['time_s'] / s['lmf']['time_s']:.2f}")
     if args.json:

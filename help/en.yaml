@@ -470,7 +470,8 @@ pouringtrees: >-
   minima, saddles and below the minimum height;</li><li>rays from each top to its segment border are
   corrected where their length or the angle between consecutive border points is implausible, and
   cut where they leak over a saddle into the next crown; the corrected border is the crown polygon.</li></ol><p>The
-  defaults are fixed and generic (conifers and broadleaf trees). For palm plantations use <i>Palm
+  defaults are generic (conifers and broadleaf trees): fixed windows, and blob markers scaled to the
+  crown spacing estimated from the CHM. For palm plantations use <i>Palm
   inventory from a UAV point cloud</i>, or set the palm values given below (the graphical model
   <i>Palm inventory (model)</i> does).</p><h3>Parameters</h3><dl><dt>Canopy
   height model</dt><dd>A raster of heights above ground in metres (for example from <i>Canopy height
@@ -506,9 +507,9 @@ pouringtrees: >-
   of its four neighbouring rays when it deviates by more than <b>35 %</b> (0.35) of the tree's median
   radius both from its neighbours and from that median, or when the angle at it between its neighbouring
   border points is sharper than <b>60°</b>. The corrected border points form the crown polygon.</dd><dt>Crown
-  scale (SMOOTHING_SCALE, DEFAULT_SPACING; advanced, default 0.08 and 6 m)</dt><dd>Used only when
-  something is automatic (a smoothing window of 0, TOP_WINDOW, SHAPE_MERGE, FRAGMENT_AREA, MARKER_SCALE
-  or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
+  scale (SMOOTHING_SCALE, DEFAULT_SPACING; advanced, default 0.08 and 6 m)</dt><dd>Used by the blob
+  markers (on by default) and whatever is automatic (a smoothing window of 0, TOP_WINDOW, SHAPE_MERGE,
+  FRAGMENT_AREA or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
   sqrt(canopy area / number of maxima) of the maxima of the CHM smoothed with a sigma of 0.18 <i>s</i>
   (a fixed point), at least 0.9 times the median distance between neighbouring maxima (or the square
   root of the area per tree of a planting grid, where the canopy shows one), and how it grows with the
@@ -527,23 +528,25 @@ pouringtrees: >-
   default 0 = off and 0.5)</dt><dd>A crown smaller than FRAGMENT_AREA times <i>s</i>² whose top lies
   within FRAGMENT_DISTANCE times <i>s</i> of a higher, larger crown's top joins it (the fronds of a low
   palm that rise above the minimum height around a centre below it). Palms 0.35 and 0.6.</dd><dt>Blob
-  markers (MARKER_SCALE; advanced, default 0 = off)</dt><dd>The maxima of the scale-normalised
+  markers (MARKER_SCALE; advanced, default 0.25; 0 = off)</dt><dd>The maxima of the scale-normalised
   Laplacian of Gaussian of the CHM at sigma = MARKER_SCALE times <i>s</i> mark crowns: at about the
   crown radius over the square root of 2 such a blob holds a whole crown, arches round a central pit
   or a narrow spear on top included. No merge of two groups that each hold a marker is made (by the
   top window, the prominence or the shape; only MIN_TOP_DISTANCE overrides it), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
-  spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. On the conifer
-  plots it changed nothing measurable, so it is off by default.</dd><dt>Closest tops of two trees
+  spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. With the
+  markers without a top (below) they find tall, narrow conifers that the top window merges with a
+  neighbour: on the UAS clips of docs/accuracy.md the recall rose from 0.80 to 0.87 (lidR's lmf(ws =
+  3): 0.88), while NEON and MixedConifer moved by less than 0.005. 0 = no markers (the defaults'
+  results before them).</dd><dt>Closest tops of two trees
   (MIN_TOP_DISTANCE; advanced, default 0 = off)</dt><dd>Two tops closer than MIN_TOP_DISTANCE times
   <i>s(h)</i> at the lower one's height are one tree, even when each holds a blob marker. Palms
   0.35.</dd><dt>Markers without a top
-  (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0 = off and 1 m)</dt><dd>With blob markers: a marker
+  (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m; 0 = off)</dt><dd>With blob markers: a marker
   farther than ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed CHM lies more than
   ORPHAN_DROP (m) below the top of the segment holding it, becomes a tree of its own (a lower crown on
-  a taller neighbour's flank), placed at the marker. Palms 0.6 and 1 m. For narrow conifers a few
-  metres apart, MARKER_SCALE 0.2 with ORPHAN_DISTANCE 0.6 raised the recall on the UAS clips of
-  docs/accuracy.md from 0.80 to 0.91 (lidR's lmf(ws = 3): 0.88); on the NEON and MixedConifer
-  plots it changed the mapping accuracy by less than 0.01, so it is not the default.</dd></dl><h3>Outputs</h3><p><b>Tree
+  a taller neighbour's flank), placed at the marker. The same for palms. For stands of narrow
+  conifers a few metres apart, MARKER_SCALE 0.2 finds more of them (UAS recall 0.91) but also more
+  false trees elsewhere (NEON 0.27 instead of 0.28), so it is an option, not the default.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of
   the unsmoothed CHM within the crown, m), <i>crown_area</i> (m², of the crown polygon), <i>crown_diameter</i>
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
@@ -551,8 +554,8 @@ pouringtrees: >-
   the corrected crown); the number of trees (TREE_COUNT) and the Gaussian smoothing window used
   (SMOOTHING_USED, m; the automatic one when SMOOTHING_SIZE is 0). No top above the minimum height
   gives empty outputs and a warning.</p><h3>Accuracy</h3><p>With the defaults, mapping accuracy
-  (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.289,
-  lidR's MixedConifer (205 trees) 0.675, UAS PNW clips (108 analyst tops) recall 0.796; the best
+  (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.287,
+  lidR's MixedConifer (205 trees) 0.679, UAS PNW clips (108 analyst tops) recall 0.870; the best
   lidR-style local-maximum filter tried reached 0.302, 0.691 and 0.880.</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
   from above. Too little smoothing splits crowns with several maxima (palm fronds, broadleaf crowns);
   too much merges small trees next to tall ones.</p><p>References: Weinacker, H., Koch, B. & Weinacker,

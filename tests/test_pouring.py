@@ -2,6 +2,7 @@
 
 import math
 import os
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -135,10 +136,19 @@ def test_ray_correction_cuts_a_leak():
     crown = 12 * np.clip(1 - (d / 4.0) ** 2, 0, None)
     ridge = np.where((np.abs(yy - 25) < 0.8) & (xx > 20) & (xx < 32), 6.0 - 0.2 * (xx - 20), 0)
     chm = np.maximum(crown, ridge).astype(np.float32)
-    on = core.detect_trees(chm, g, core.PouringParams())
-    off = core.detect_trees(chm, g, core.PouringParams(ray_correction=False))
-    assert len(on) == len(off) == 1
     true_area = math.pi * (4.0 * math.sqrt(1 - 3.5 / 12)) ** 2
+    # the defaults cut the crown at its radius too; the ridge's far end (4.2 m high, 10 m from the
+    # top) holds a blob marker of its own and becomes a small tree (a marker without a top)
+    det = core.detect_trees(chm, g, core.PouringParams())
+    assert len(det) == 2 and det.n_orphans == 1
+    main = int(np.argmax(det.height))
+    assert det.radii[main].max() < 4.0 and abs(det.crown_area[main] - true_area) < 0.1 * true_area
+    assert abs(det.x[1 - main] - X0 - 29.9) < 0.5 and det.crown_area[1 - main] < 1.0
+    # the correction itself, on the one crown without markers
+    plain = core.PouringParams(marker_scale=0.0, orphan_distance=0.0)
+    on = core.detect_trees(chm, g, plain)
+    off = core.detect_trees(chm, g, replace(plain, ray_correction=False))
+    assert len(on) == len(off) == 1
     assert off.radii[0].max() > 6.0            # the ray along the ridge leaks
     assert on.radii[0].max() < 4.0             # corrected to the crown's radius
     assert on.corrected[0].sum() >= 1
@@ -307,8 +317,6 @@ def test_two_blobs_are_never_merged_by_prominence():
 def test_a_marker_without_a_smoothed_top_becomes_a_tree():
     """A 12 m palm 5.5 m from a 16 m one, on its flank: the smoothed surface has no maximum of its
     own there (one tree without the rule), but the blob marker sees it (ORPHAN_DISTANCE)."""
-    from dataclasses import replace
-
     P = core.trees.pouring
     cell = 0.25
     yy, xx = (np.mgrid[0:120, 0:160] + 0.5) * cell
@@ -329,8 +337,14 @@ def test_a_marker_without_a_smoothed_top_becomes_a_tree():
     assert np.hypot(det.x[young_tree] - 17.5, det.y[young_tree] - 15.0) < 1.5
     assert abs(det.height[young_tree] - 12.0) < 0.05         # its own top, not the tall palm's
     assert abs(det.height[1 - young_tree] - 15.84) < 0.01 and det.x[1 - young_tree] == off.x[0]
-    # the generic defaults have no markers, so no orphans
-    assert core.PouringParams().orphan_distance == 0.0
+    # the generic defaults have the same rule (chosen on the real tuning plots, docs/accuracy.md):
+    # the young tree too, at its marker, and without markers it is lost
+    generic = P.detect_trees(chm, g, core.PouringParams())
+    assert len(generic) == 2 and generic.n_orphans == 1
+    young_tree = int(np.argmax(generic.x))
+    assert np.hypot(generic.x[young_tree] - 17.5, generic.y[young_tree] - 15.0) < 1.5
+    assert abs(generic.height[young_tree] - 12.0) < 0.1
+    assert len(P.detect_trees(chm, g, core.PouringParams(marker_scale=0.0, orphan_distance=0.0))) == 1
 
 
 def test_orphan_markers_need_a_drop_and_share_the_segment_by_distance():
@@ -623,7 +637,9 @@ def test_the_default_smoothing_is_in_metres_so_it_holds_at_every_cell_size(facto
     """The same forest as a CHM of 0.25, 0.5 and 1 m cells (cell maxima): the same trees.
 
     Measured: MA 0.98-1.0 at every cell size. The window in pixels it replaced (11 px,
-    2.75 m at 0.25 m but 11 m at 1 m) gave 0.97 at 0.5 m and 0.24-0.27 at 1 m.
+    2.75 m at 0.25 m but 11 m at 1 m) gave 0.97 at 0.5 m and 0.24-0.27 at 1 m without blob
+    markers; the markers and the markers without a top (defaults since 0.1.0) recover most of
+    the trees that the 11 m window flattens (0.97 and 0.92).
     """
     for seed in (0, 1):
         chm, g, ref = _forest(seed)
@@ -635,8 +651,12 @@ def test_the_default_smoothing_is_in_metres_so_it_holds_at_every_cell_size(facto
         m = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0)
         assert m.mapping_accuracy >= 0.98, (seed, factor, m.mapping_accuracy)
         if factor == 4:
-            old = core.detect_trees(c, g2, core.PouringParams(smoothing_window=11 * g2.cell))
-            assert core.match_trees(ref, np.column_stack([old.x, old.y]), 2.0).mapping_accuracy < 0.3
+            old = core.PouringParams(smoothing_window=11 * g2.cell)
+            for params, lo, hi in ((replace(old, marker_scale=0.0, orphan_distance=0.0), 0.0, 0.3),
+                                   (old, 0.9, 1.0)):
+                det = core.detect_trees(c, g2, params)
+                ma = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0).mapping_accuracy
+                assert lo <= ma <= hi
 
 
 def test_a_crown_scale_survives_json():

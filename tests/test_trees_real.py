@@ -4,10 +4,10 @@ The NEON TEAK plots (hand-drawn crown boxes; the five plots that no default was 
 on) and lidR's MixedConifer (its ``treeID`` segmentation; GPL-3, read from ../shared
 only).  The CHM is ``grove:canopyheight``'s (0.25 m); Grove runs ``grove:pouringtrees``'s
 defaults; the baseline is ``locate_trees(chm, lmf(ws = 3, hmin = 2))`` on the raw CHM.
-Measured (docs/accuracy.md): NEON 0.279 against 0.256, MixedConifer 0.678 against 0.647.
+Measured here: NEON 0.277 against 0.258, MixedConifer 0.679 against 0.650 (docs/accuracy.md).
 The issue's target (+0.05) is not met; these tests hold the margin that is.  The UAS PNW
-clips (CC0, field-surveyed conifers) hold the conifer option's recall (a regression test: it
-was chosen on them).
+clips (CC0, field-surveyed conifers) hold the defaults' and the conifer option's recall (a
+regression test: the blob markers of the defaults were chosen on them).
 """
 
 import csv
@@ -69,7 +69,7 @@ def test_neon_validation_plots_beat_lmf(shared_data):
     grove_ma, lmf_ma = _scores(plots)
     print(f"\nNEON validation plots: Grove MA {grove_ma:.3f}, lmf(ws = 3) {lmf_ma:.3f}")
     assert grove_ma >= lmf_ma + 0.015
-    assert grove_ma == pytest.approx(0.279, abs=0.01)
+    assert grove_ma == pytest.approx(0.277, abs=0.01)
 
 
 def test_mixed_conifer_beats_lmf(shared_data):
@@ -83,7 +83,7 @@ def test_mixed_conifer_beats_lmf(shared_data):
     grove_ma, lmf_ma = _scores([(chm, grid, tops[:, :2])])
     print(f"\nMixedConifer: Grove MA {grove_ma:.3f}, lmf(ws = 3) {lmf_ma:.3f}")
     assert grove_ma >= lmf_ma + 0.02
-    assert grove_ma == pytest.approx(0.678, abs=0.01)
+    assert grove_ma == pytest.approx(0.679, abs=0.01)
 
 
 def _uas_plots(base):
@@ -117,24 +117,35 @@ def _uas_plots(base):
     return plots
 
 
-def test_uas_conifers_with_markers_beat_lmf(shared_data):
-    """The UAS PNW clips (CC0; tall narrow conifers a few metres apart): the generic defaults
-    miss the trees that the top window merges (recall 0.80 against lmf's 0.88); blob markers
-    with markers without a top (MARKER_SCALE 0.2, ORPHAN_DISTANCE 0.6, chosen on these clips,
-    so this is a regression test, not a validation) find 0.91 (docs/accuracy.md)."""
+def test_uas_conifers_recall_with_blob_markers(shared_data):
+    """The UAS PNW clips (CC0; tall narrow conifers a few metres apart). Without blob markers
+    the top window merges neighbours (recall 0.80 against lmf's 0.88). The defaults' markers
+    (MARKER_SCALE 0.25, markers without a top at 0.6 spacings; chosen on these clips and four
+    NEON plots, so this is a regression test, not a validation) find 0.87, the conifer option
+    MARKER_SCALE 0.2 finds 0.91 (docs/accuracy.md). Commissions, within the clips' mosaic (its
+    neighbours are cut for both methods alike): the defaults' mapping accuracy 0.80 against
+    lmf's 0.77."""
     plots = _uas_plots(os.path.join(shared_data, "trees", "uas_pnw"))
-    conifers = core.PouringParams(marker_scale=0.2, orphan_distance=0.6)
-    found = {"defaults": 0, "conifers": 0, "lmf": 0}
+    variants = {"no markers": core.PouringParams(marker_scale=0.0, orphan_distance=0.0),
+                "defaults": core.PouringParams(), "conifers": core.PouringParams(marker_scale=0.2)}
+    found = dict.fromkeys([*variants, "lmf"], 0)
+    n_det = dict(found)
     n_ref = 0
     for chm, grid, ref in plots:
         n_ref += len(ref)
-        for name, params in (("defaults", core.PouringParams()), ("conifers", conifers)):
+        for name, params in variants.items():
             det = core.detect_trees(chm, grid, params)
             found[name] += core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0).detected
-        found["lmf"] += core.match_trees(ref, lmf(chm, grid), 2.0).detected
+            n_det[name] += len(det)
+        tops = lmf(chm, grid)
+        found["lmf"] += core.match_trees(ref, tops, 2.0).detected
+        n_det["lmf"] += len(tops)
     recall = {k: v / n_ref for k, v in found.items()}
-    print(f"\nUAS clips ({n_ref} trees), recall: {recall}")
+    ma = {k: v / (n_ref + n_det[k] - v) for k, v in found.items()}
+    print(f"\nUAS clips ({n_ref} trees), recall: {recall}, MA in the clips: {ma}")
     assert len(plots) >= 4 and n_ref >= 100
-    assert recall["defaults"] == pytest.approx(0.796, abs=0.01)
+    assert recall["no markers"] == pytest.approx(0.796, abs=0.01)
+    assert recall["defaults"] == pytest.approx(0.870, abs=0.01)
     assert recall["conifers"] == pytest.approx(0.907, abs=0.01)
     assert recall["conifers"] >= recall["lmf"] + 0.02
+    assert ma["defaults"] >= ma["lmf"] + 0.02

@@ -48,7 +48,7 @@ Heyder & Weinacker 2006) as used for oil palms by Kattenborn et al. (2014):
    higher, larger one joins it (the fronds of a low palm that rise above
    ``min_height`` around a centre below it).  Rounding noise, flat tops and
    small bumps (a frond, a branch) do not split a crown.
-   With ``marker_scale`` (palms) the crowns are also marked by **blobs**:
+   With ``marker_scale`` (the default; palms 0.28) the crowns are also marked by **blobs**:
    the maxima of the scale-normalised Laplacian of Gaussian
    ``-sigma_L^2 (nabla^2 G * CHM)`` at ``sigma_L = marker_scale * s`` (about
    the crown radius over sqrt 2, which integrates a whole crown, central
@@ -88,10 +88,13 @@ Defaults.  ``grove:palminventory`` (:data:`PALM_PARAMS`) is automatic:
 chosen by the worst case over the tuning seeds of the plantation family
 (five crown shapes, 30-1000 points/m², touching and separated crowns,
 slopes, undergrowth, gaps, holes, broadleaf trees).  ``grove:pouringtrees``
-(:class:`PouringParams`) keeps its fixed 11 px / 1.75 m / 0.5 m: on the
+(:class:`PouringParams`) keeps its fixed 2.75 m / 1.75 m / 0.5 m: on the
 conifer plots (NEON, MixedConifer) the automatic variant
 (:data:`AUTO_PARAMS`) was no better, and the palm rules (shape merging)
-merge small conifers into their neighbours.
+merge small conifers into their neighbours.  Since 0.1.0 it marks crowns with
+blob markers at 0.25 s and makes a tree of a marker without a top (0.6 s):
+chosen on the tuning plots by the worst margin over lidR's ``lmf(ws = 3)``
+(the UAS clips' narrow conifers, 0.80 -> 0.87 recall; docs/accuracy.md).
 """
 
 from __future__ import annotations
@@ -139,8 +142,10 @@ class PouringParams:
     The defaults are the generic ones of ``grove:pouringtrees`` (forests
     and mixed stands); :data:`PALM_PARAMS` holds the palm-plantation
     defaults of ``grove:palminventory``.  Both scale themselves to the
-    scene: the smoothing and the top window follow the crown spacing
-    estimated from the CHM (:func:`estimate_crown_scale`).
+    scene through the crown spacing estimated from the CHM
+    (:func:`estimate_crown_scale`): the palms' smoothing, windows and
+    markers, the generic defaults' markers (their smoothing and top window
+    are fixed lengths).
 
     Attributes
     ----------
@@ -205,8 +210,8 @@ class PouringParams:
     marker_scale : float
         Blob markers: sigma of the scale-normalised Laplacian of Gaussian as
         a fraction of the crown spacing ``s``; a top-window or shape merge of
-        two groups that each hold one of its maxima is refused.  Default 0
-        (off); palms 0.28 (see :func:`blob_markers`).
+        two groups that each hold one of its maxima is refused.  Default 0.25
+        (0 = off); palms 0.28 (see :func:`blob_markers`).
     min_top_distance : float
         Two tops closer than ``min_top_distance * s(h)`` (``h`` the lower
         top's smoothed height) are one tree, the lower joining the higher,
@@ -219,7 +224,7 @@ class PouringParams:
         tree of its own, and that segment is shared between its tops by
         distance: a lower crown on the flank of a taller one, whose smoothed
         surface has no maximum of its own.  Needs ``marker_scale``.  Default
-        0 (off) and 1 m; palms 0.6 and 1 m.
+        0.6 (0 = off) and 1 m, as for palms.
     top_depth : float
         The position of a tree is the centroid of its crown cells within this
         height (m) below its smoothed top, default 0.5 (palms 0.75).  0: the
@@ -258,9 +263,9 @@ class PouringParams:
     shape_merge_prominence: float = 2.0
     fragment_area: float = 0.0
     fragment_distance: float = 0.5
-    marker_scale: float = 0.0
+    marker_scale: float = 0.25
     min_top_distance: float = 0.0
-    orphan_distance: float = 0.0
+    orphan_distance: float = 0.6
     orphan_drop: float = 1.0
     top_depth: float = 0.5
     saddle_rise: float = 0.5
@@ -346,12 +351,13 @@ PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
 AUTO_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.08, top_window=0.25,
-                            min_prominence=0.5)
-#: The defaults before the crown scale (fixed smoothing and windows), for comparison.
-FIXED_PARAMS = PouringParams(smoothing_window=2.75, top_window=0.0, top_radius=1.75)
+                            min_prominence=0.5, marker_scale=0.0, orphan_distance=0.0)
+#: The defaults before the crown scale (fixed smoothing and windows, no markers), for comparison.
+FIXED_PARAMS = PouringParams(smoothing_window=2.75, top_window=0.0, top_radius=1.75,
+                             marker_scale=0.0, orphan_distance=0.0)
 FIXED_PALM_PARAMS = PouringParams(smoothing_window=5.0, top_window=0.0, top_radius=1.5,
                                   min_prominence=0.1, merge_distance=4.0, merge_prominence=2.0,
-                                  top_depth=0.5)
+                                  top_depth=0.5, marker_scale=0.0, orphan_distance=0.0)
 
 
 @dataclass(frozen=True)
@@ -596,10 +602,12 @@ def _maxima(s, min_height, window_px=0.0, count_only=False):
     mx = ndimage.maximum_filter(v, size=3, mode="constant", cval=-np.inf)
     peak = (v >= mx) & (v >= min_height)
     if window_px > 1.5:
-        k = int(math.floor(window_px))
-        yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
-        fp = yy * yy + xx * xx <= window_px * window_px
-        peak &= v >= ndimage.maximum_filter(v, footprint=fp, mode="constant", cval=-np.inf)
+        # the highest within the disc: the disc holds the 3 x 3 neighbourhood, so only the
+        # 3 x 3 maxima are tested (gathered discs instead of a full disc filter; the same cells)
+        pr, pc = np.nonzero(peak)
+        if len(pr):
+            higher = _window_suppressed(v, pr, pc, v[pr, pc].astype(np.float64), window_px)
+            peak[pr[higher], pc[higher]] = False
     lab, n = ndimage.label(peak, structure=np.ones((3, 3), bool))
     if count_only:
         return int(n)
@@ -655,7 +663,7 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
 
     The estimate runs on a copy of the CHM of about 0.5 m cells, and for a
     large raster on a regular subset of its 128 m tiles (about 600 000
-    cells, 150 ha, in all), so it costs a few smoothings of a small raster.  The
+    cells, 15 ha, in all), so it costs a few smoothings of a small raster.  The
     height relation is a line through the median crown size (square root
     of the pouring segment's area) of the maxima in five height classes,
     scaled so that its median is ``s`` (a negative slope is set to 0).
@@ -1477,7 +1485,32 @@ def _label_max(values, labels, n):
 
 def _segment_components(idx, lab, H, W):
     """Connected parts (8-neighbours of the same segment) of the cells ``idx`` (flat indices
-    into an ``H x W`` raster, sorted) with segment labels ``lab``: one id per cell."""
+    into an ``H x W`` raster, sorted) with segment labels ``lab``: one id per cell (ids are
+    arbitrary and not consecutive; only their equality means anything).
+
+    The connected parts of all the cells (a raster labelling) are the answer wherever a part
+    holds one segment; the few parts where two segments' cells touch are split by a graph
+    of their same-segment neighbours.
+    """
+    from scipy import ndimage
+
+    img = np.zeros(H * W, dtype=np.int64)
+    img[idx] = lab
+    img = img.reshape(H, W)
+    parts, n_parts = ndimage.label(img > 0, structure=np.ones((3, 3), bool))
+    mixed = np.zeros(n_parts + 1, dtype=bool)
+    for a, b, pa in ((img[:, :-1], img[:, 1:], parts[:, :-1]), (img[:-1, :], img[1:, :], parts[:-1, :]),
+                     (img[:-1, :-1], img[1:, 1:], parts[:-1, :-1]), (img[:-1, 1:], img[1:, :-1], parts[:-1, 1:])):
+        mixed[pa[(a > 0) & (b > 0) & (a != b)]] = True
+    comp = parts.ravel()[idx].astype(np.int64)
+    sel = np.flatnonzero(mixed[comp])
+    if len(sel):
+        comp[sel] = n_parts + 1 + _segment_graph_components(idx[sel], lab[sel], H, W)
+    return comp
+
+
+def _segment_graph_components(idx, lab, H, W):
+    """:func:`_segment_components` by a graph of same-segment 8-neighbours (ids from 0)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
