@@ -69,7 +69,8 @@ bench-accuracy: setup
 	@cd $(ROOT) && $(PY) benchmarks/accuracy_matrix.py > benchmarks/out/accuracy_trees.md \
 		&& $(PY) benchmarks/orchard_accuracy.py > benchmarks/out/accuracy_orchard.md \
 		&& $(PY) benchmarks/ground_accuracy.py > benchmarks/out/accuracy_ground.md \
-		&& echo "benchmarks/out/accuracy_{trees,orchard,ground}.md written"
+		&& $(PY) benchmarks/forest_family.py > benchmarks/out/accuracy_forests.md \
+		&& echo "benchmarks/out/accuracy_{trees,orchard,ground,forests}.md written"
 
 lint: setup
 	@cd $(ROOT) && $(PY) -m ruff check . && $(PY) scripts/check_imports.py

@@ -1,4 +1,4 @@
-"""grove.synthetic: generated UAV point clouds of orchards and plantations, with truth.
+"""grove.synthetic: generated UAV point clouds of orchards and plantations, and forest CHMs, with truth.
 
 Used by the demo, the tests and the benchmarks; no Processing algorithm
 needs it, so ``import grove.core`` never imports it and ``make package``
@@ -6,6 +6,7 @@ leaves it out of the plugin zip.  See :mod:`.scenes` for how the scenes
 imitate photogrammetric clouds.
 """
 
+from .forests import FOREST_FAMILY, ForestCHM, forest_member
 from .scenes import (
     FAMILY_DENSITIES,
     INSTANCE_DIMENSION,
@@ -37,4 +38,5 @@ __all__ = [
     "OrchardScene", "OrchardTruth", "PlantationScene", "PlantationTruth", "Scene",
     "iter_orchard_tiles", "iter_plantation_tiles", "make_orchard", "make_plantation",
     "write_orchard_tiled", "write_plantation_tiled", "write_scene_las",
+    "FOREST_FAMILY", "ForestCHM", "forest_member",
 ]
