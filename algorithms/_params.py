@@ -219,7 +219,7 @@ POURING_PARAMS = [
     ("MARKER_SCALE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                        "Blob markers: Laplacian-of-Gaussian sigma as a fraction of the crown "
                                        "spacing (0 = off)"),
-     0.25, 0.0, True, "marker_scale"),
+     0.18, 0.0, True, "marker_scale"),
     ("MIN_TOP_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                            "Closest tops of two trees (crown spacings at their height; "
                                            "0 = off)"),

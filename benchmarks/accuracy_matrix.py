@@ -307,8 +307,8 @@ def real(log, factor=1, groups=None):
                "Grove, 11 px window, no markers (before)": lambda c, g: _xyh(core.detect_trees(
                    c, g, replace(plain, smoothing_window=11 * g.cell))),
                # the option for narrow conifers a few metres apart (docs/accuracy.md)
-               "Grove, conifer option (MARKER_SCALE 0.2)": lambda c, g: _xyh(core.detect_trees(
-                   c, g, core.PouringParams(marker_scale=0.2)))}
+               "Grove, MARKER_SCALE 0.25 (the default of the morning)": lambda c, g: _xyh(core.detect_trees(
+                   c, g, core.PouringParams(marker_scale=0.25)))}
     for v in lidr_lmf.VARIANTS:
         methods[v] = (lambda v: lambda c, g: lidr_lmf.run_variant(v, c, g))(v)
     res = []

@@ -5,7 +5,7 @@ which any default was chosen on) and CHM cells (default 0.25, 0.5 and 1 m), matc
 against the visible tree tops in the scored window (the scene less a 2 m rim):
 
 - ``grove:pouringtrees`` with its defaults (blob markers since session 15), without the markers
-  (the defaults before), and the conifer option (``MARKER_SCALE`` 0.2);
+  (the defaults before), and ``MARKER_SCALE`` 0.25 (the first step of session 15);
 - the lidR-style ``lmf(ws = 3)`` on the raw CHM and with a 1 px Gaussian (``lidr_lmf``).
 
 Prints a markdown table per cell size: per member the worst and the median mapping accuracy over
@@ -40,8 +40,8 @@ def methods():
     plain = core.PouringParams(marker_scale=0.0, orphan_distance=0.0)
     out = {"Grove defaults": lambda c, g: core.detect_trees(c, g, core.PouringParams()),
            "Grove without markers (before)": lambda c, g: core.detect_trees(c, g, plain),
-           "Grove conifer option (MARKER_SCALE 0.2)": lambda c, g: core.detect_trees(
-               c, g, core.PouringParams(marker_scale=0.2))}
+           "Grove, MARKER_SCALE 0.25": lambda c, g: core.detect_trees(
+               c, g, core.PouringParams(marker_scale=0.25))}
     for v in ("lmf3_raw", "lmf3_g1"):
         out[v] = (lambda v: lambda c, g: lidr_lmf.run_variant(v, c, g)[0])(v)
     return out

@@ -481,7 +481,7 @@ pouringtrees: >-
   = window / 6</b> (2.75 m: sigma 0.46 m, 11 px at 0.25 m), the same smoothing at every resolution.
   Smoothing removes the small maxima of branches and fronds; too much merges neighbouring trees.
   2.75 m suits conifers and broadleaf trees with crowns of 2-8 m, on CHMs of 0.25-1 m cells (on the
-  real plots at 1 m cells MA 0.25 / 0.67 on NEON / MixedConifer, where a window of 11 pixels, as
+  real plots at 1 m cells MA 0.26 / 0.69 on NEON / MixedConifer, where a window of 11 pixels, as
   this parameter was until 0.1.0, gave 0.11 / 0.24). <b>0 = automatic</b>: sigma = SMOOTHING_SCALE
   times the crown spacing estimated from the CHM; a window of one cell or less = no smoothing. The
   window used is reported (SMOOTHING_USED, m).</dd><dt>Minimum tree height (m,
@@ -528,25 +528,24 @@ pouringtrees: >-
   default 0 = off and 0.5)</dt><dd>A crown smaller than FRAGMENT_AREA times <i>s</i>² whose top lies
   within FRAGMENT_DISTANCE times <i>s</i> of a higher, larger crown's top joins it (the fronds of a low
   palm that rise above the minimum height around a centre below it). Palms 0.35 and 0.6.</dd><dt>Blob
-  markers (MARKER_SCALE; advanced, default 0.25; 0 = off)</dt><dd>The maxima of the scale-normalised
+  markers (MARKER_SCALE; advanced, default 0.18; 0 = off)</dt><dd>The maxima of the scale-normalised
   Laplacian of Gaussian of the CHM at sigma = MARKER_SCALE times <i>s</i> mark crowns: at about the
   crown radius over the square root of 2 such a blob holds a whole crown, arches round a central pit
   or a narrow spear on top included. No merge of two groups that each hold a marker is made (by the
   top window, the prominence or the shape; only MIN_TOP_DISTANCE overrides it), and where crowns interlock (the smoothed maxima then vanish faster than the crowns) the
   spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. With the
   markers without a top (below) they find tall, narrow conifers that the top window merges with a
-  neighbour: on the UAS clips of docs/accuracy.md the recall rose from 0.80 to 0.87 (lidR's lmf(ws =
-  3): 0.88), while NEON and MixedConifer moved by less than 0.005. 0 = no markers (the defaults'
-  results before them).</dd><dt>Closest tops of two trees
+  neighbour: on the UAS clips of docs/accuracy.md the recall rose from 0.80 to 0.94 (lidR's lmf(ws =
+  3): 0.88), MixedConifer from 0.675 to 0.683 and the generated forests' worst stand from 0.48 to
+  0.58; NEON fell from 0.278 to 0.272 (more detections of trees its boxes leave out). 0 = no markers
+  (the defaults' results before them).</dd><dt>Closest tops of two trees
   (MIN_TOP_DISTANCE; advanced, default 0 = off)</dt><dd>Two tops closer than MIN_TOP_DISTANCE times
   <i>s(h)</i> at the lower one's height are one tree, even when each holds a blob marker. Palms
   0.35.</dd><dt>Markers without a top
   (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m; 0 = off)</dt><dd>With blob markers: a marker
   farther than ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed CHM lies more than
   ORPHAN_DROP (m) below the top of the segment holding it, becomes a tree of its own (a lower crown on
-  a taller neighbour's flank), placed at the marker. The same for palms. For stands of narrow
-  conifers a few metres apart, MARKER_SCALE 0.2 finds more of them (UAS recall 0.91) but also more
-  false trees elsewhere (NEON 0.27 instead of 0.28), so it is an option, not the default.</dd></dl><h3>Outputs</h3><p><b>Tree
+  a taller neighbour's flank), placed at the marker. The same for palms.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of
   the unsmoothed CHM within the crown, m), <i>crown_area</i> (m², of the crown polygon), <i>crown_diameter</i>
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
@@ -554,9 +553,11 @@ pouringtrees: >-
   the corrected crown); the number of trees (TREE_COUNT) and the Gaussian smoothing window used
   (SMOOTHING_USED, m; the automatic one when SMOOTHING_SIZE is 0). No top above the minimum height
   gives empty outputs and a warning.</p><h3>Accuracy</h3><p>With the defaults, mapping accuracy
-  (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.287,
-  lidR's MixedConifer (205 trees) 0.679, UAS PNW clips (108 analyst tops) recall 0.870; the best
-  lidR-style local-maximum filter tried reached 0.302, 0.691 and 0.880.</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
+  (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.275,
+  lidR's MixedConifer (205 trees) 0.683, UAS PNW clips (108 analyst tops) recall 0.935; the best
+  lidR-style local-maximum filter tried reached 0.302, 0.691 and 0.880. On 30 generated forest stands
+  of six kinds (docs/accuracy.md) the worst and the median stand reach 0.58 and 0.86 (lidR's lmf(ws
+  = 3): 0.51 and 0.72).</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
   from above. Too little smoothing splits crowns with several maxima (palm fronds, broadleaf crowns);
   too much merges small trees next to tall ones.</p><p>References: Weinacker, H., Koch, B. & Weinacker,
   R. (2004), TreesVis: a software system for simultaneous 3D-real-time visualisation of DTM, DSM,

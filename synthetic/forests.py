@@ -3,9 +3,9 @@
 The plantation and orchard generators (:mod:`.scenes`) make point clouds;
 tree detection in a forest starts from a canopy height model, so this family
 draws CHMs directly, with the tree tops that can be seen from above as the
-reference.  It was written after the generic defaults of
-``grove:pouringtrees`` were chosen (on real plots), to score them on stands
-that no default was chosen on (docs/accuracy.md).
+reference.  The blob markers of ``grove:pouringtrees``' generic defaults
+were tuned on its seeds 0-9 (with real plots) and are validated on seeds
+100-104 (docs/accuracy.md).
 
 Each member is a stand type; ``seed`` draws a stand of it:
 

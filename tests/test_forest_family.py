@@ -1,7 +1,8 @@
 """The generated forest family (grove.synthetic.forests) and grove:pouringtrees' defaults on it.
 
-The family was written after the generic defaults were chosen (on real plots), so every figure here
-is a validation; seed 7 is in neither the benchmark's seeds (100-104) nor anything tuned.
+The blob markers of the generic defaults were chosen on the family's seeds 0-9 (and on real plots);
+the benchmark validates on seeds 100-104; seed 7 here is a tuning seed, so these are regression
+tests of the chosen defaults, not validation figures.
 """
 
 import numpy as np
@@ -37,8 +38,8 @@ def test_a_member_is_a_repeatable_stand_with_its_visible_tops():
 
 
 @pytest.mark.parametrize("member, defaults, before, baseline", [
-    ("conifer_dense", 0.969, 0.638, 0.829),    # tall, narrow trees 2 m and more apart
-    ("conifer_clumped", 0.847, 0.541, 0.705),  # clumps of 2-4 trees 1.8-3 m apart
+    ("conifer_dense", 1.0, 0.638, 0.829),      # tall, narrow trees 2 m and more apart
+    ("conifer_clumped", 0.935, 0.541, 0.705),  # clumps of 2-4 trees 1.8-3 m apart
     ("conifer_open", 0.993, 0.941, 0.985),
 ])
 def test_blob_markers_keep_close_conifers_apart(member, defaults, before, baseline):

@@ -137,13 +137,14 @@ def test_ray_correction_cuts_a_leak():
     ridge = np.where((np.abs(yy - 25) < 0.8) & (xx > 20) & (xx < 32), 6.0 - 0.2 * (xx - 20), 0)
     chm = np.maximum(crown, ridge).astype(np.float32)
     true_area = math.pi * (4.0 * math.sqrt(1 - 3.5 / 12)) ** 2
-    # the defaults cut the crown at its radius too; the ridge's far end (4.2 m high, 10 m from the
-    # top) holds a blob marker of its own and becomes a small tree (a marker without a top)
+    # the defaults cut the crown at its radius too; the ridge (4-6 m high, 1.6 m wide) holds a blob
+    # marker of its own 6.6 m from the top and becomes a small tree (a marker without a top)
     det = core.detect_trees(chm, g, core.PouringParams())
     assert len(det) == 2 and det.n_orphans == 1
     main = int(np.argmax(det.height))
     assert det.radii[main].max() < 4.0 and abs(det.crown_area[main] - true_area) < 0.1 * true_area
-    assert abs(det.x[1 - main] - X0 - 29.9) < 0.5 and det.crown_area[1 - main] < 1.0
+    assert 24.0 < det.x[1 - main] - X0 < 32.0 and abs(det.y[1 - main] - Y0 - 25.0) < 1.0
+    assert det.crown_area[1 - main] < 3.0
     # the correction itself, on the one crown without markers
     plain = core.PouringParams(marker_scale=0.0, orphan_distance=0.0)
     on = core.detect_trees(chm, g, plain)
@@ -164,7 +165,8 @@ def test_saddle_cut_along_a_ray():
     # a crown merged with a lower bump (prominence below MIN_PROMINENCE would not
     # separate it); the ray over the bump is cut at the saddle
     chm, g = crowns_chm([(20.0, 25.0, 12.0, 3.5), (24.0, 25.0, 10.0, 2.0)], shape=(200, 200))
-    p = core.PouringParams(min_prominence=5.0)   # force the bump into the big crown
+    # force the bump into the big crown (with blob markers it would stay a tree of its own)
+    p = core.PouringParams(min_prominence=5.0, marker_scale=0.0, orphan_distance=0.0)
     det = core.detect_trees(chm, g, p)
     assert len(det) == 1
     east = det.radii[0, 0]

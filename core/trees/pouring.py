@@ -263,7 +263,7 @@ class PouringParams:
     shape_merge_prominence: float = 2.0
     fragment_area: float = 0.0
     fragment_distance: float = 0.5
-    marker_scale: float = 0.25
+    marker_scale: float = 0.18
     min_top_distance: float = 0.0
     orphan_distance: float = 0.6
     orphan_drop: float = 1.0
