@@ -306,8 +306,8 @@ def real(log, factor=1, groups=None):
                # the default before 0.1.0: a window of 11 pixels, whatever the cell size, no markers
                "Grove, 11 px window, no markers (before)": lambda c, g: _xyh(core.detect_trees(
                    c, g, replace(plain, smoothing_window=11 * g.cell))),
-               # the option for narrow conifers a few metres apart (docs/accuracy.md)
-               "Grove, MARKER_SCALE 0.25 (the default of the morning)": lambda c, g: _xyh(core.detect_trees(
+               # the first step of session 15 (docs/accuracy.md)
+               "Grove, first step (MARKER_SCALE 0.25)": lambda c, g: _xyh(core.detect_trees(
                    c, g, core.PouringParams(marker_scale=0.25)))}
     for v in lidr_lmf.VARIANTS:
         methods[v] = (lambda v: lambda c, g: lidr_lmf.run_variant(v, c, g))(v)

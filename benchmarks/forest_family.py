@@ -1,7 +1,8 @@
 """Tree detection on the generated forest family (grove.synthetic.forests): Grove against lmf.
 
-Every member of :data:`grove.synthetic.forests.FOREST_FAMILY` over seeds (default 100-104, none of
-which any default was chosen on) and CHM cells (default 0.25, 0.5 and 1 m), matched within 2 m
+Every member of :data:`grove.synthetic.forests.FOREST_FAMILY` over seeds (default 200-204, the
+validation seeds: the markers were tuned on 0-9, and 100-104 were looked at while choosing them)
+and CHM cells (default 0.25, 0.5 and 1 m), matched within 2 m
 against the visible tree tops in the scored window (the scene less a 2 m rim):
 
 - ``grove:pouringtrees`` with its defaults (blob markers since session 15), without the markers
@@ -9,9 +10,9 @@ against the visible tree tops in the scored window (the scene less a 2 m rim):
 - the lidR-style ``lmf(ws = 3)`` on the raw CHM and with a 1 px Gaussian (``lidr_lmf``).
 
 Prints a markdown table per cell size: per member the worst and the median mapping accuracy over
-the seeds, and the family's worst.  Usage::
+the seeds, and the family's worst and median over all its scenes.  Usage::
 
-    .venv/bin/python benchmarks/forest_family.py [--seeds 100-104] [--cells 0.25,0.5,1]
+    .venv/bin/python benchmarks/forest_family.py [--seeds 200-204] [--cells 0.25,0.5,1]
 """
 
 import argparse
@@ -86,12 +87,14 @@ def table(rows):
                 cells.append(f"{min(v):.3f} / {np.median(v):.3f}")
             out.append(f"| {m} | " + " | ".join(cells) + " |")
         out.append("| **family worst** | " + " | ".join(f"**{worst[n]:.3f}**" for n in names) + " |")
+        med = [np.median([r["ma"] for r in rows if r["cell"] == cell and r["method"] == n]) for n in names]
+        out.append("| median of all scenes | " + " | ".join(f"{v:.3f}" for v in med) + " |")
     return "\n".join(out)
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", default="100-104")
+    ap.add_argument("--seeds", default="200-204")
     ap.add_argument("--cells", default="0.25,0.5,1")
     args = ap.parse_args(argv)
     rows = run(_seeds(args.seeds), [float(c) for c in args.cells.split(",")],

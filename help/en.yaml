@@ -536,8 +536,8 @@ pouringtrees: >-
   spacing is taken from the number of blobs when that is 13-30 % smaller. Palms 0.28. With the
   markers without a top (below) they find tall, narrow conifers that the top window merges with a
   neighbour: on the UAS clips of docs/accuracy.md the recall rose from 0.80 to 0.94 (lidR's lmf(ws =
-  3): 0.88), MixedConifer from 0.675 to 0.683 and the generated forests' worst stand from 0.48 to
-  0.58; NEON fell from 0.278 to 0.272 (more detections of trees its boxes leave out). 0 = no markers
+  3): 0.88), MixedConifer from 0.675 to 0.683 and the generated forests' median stand from 0.64 to
+  0.91; NEON fell from 0.278 to 0.272 (more detections of trees its boxes leave out). 0 = no markers
   (the defaults' results before them).</dd><dt>Closest tops of two trees
   (MIN_TOP_DISTANCE; advanced, default 0 = off)</dt><dd>Two tops closer than MIN_TOP_DISTANCE times
   <i>s(h)</i> at the lower one's height are one tree, even when each holds a blob marker. Palms
@@ -556,8 +556,8 @@ pouringtrees: >-
   (matched within 2 m / (trees + detections - matched)): NEON TEAK (9 plots, 295 crown boxes) 0.275,
   lidR's MixedConifer (205 trees) 0.683, UAS PNW clips (108 analyst tops) recall 0.935; the best
   lidR-style local-maximum filter tried reached 0.302, 0.691 and 0.880. On 30 generated forest stands
-  of six kinds (docs/accuracy.md) the worst and the median stand reach 0.58 and 0.86 (lidR's lmf(ws
-  = 3): 0.51 and 0.72).</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
+  of six kinds (docs/accuracy.md) the worst and the median stand reach 0.55 and 0.91 (lidR's lmf(ws
+  = 3): 0.52 and 0.72).</p><h3>Caveats</h3><p>Suppressed trees under taller crowns cannot be seen
   from above. Too little smoothing splits crowns with several maxima (palm fronds, broadleaf crowns);
   too much merges small trees next to tall ones.</p><p>References: Weinacker, H., Koch, B. & Weinacker,
   R. (2004), TreesVis: a software system for simultaneous 3D-real-time visualisation of DTM, DSM,

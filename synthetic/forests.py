@@ -5,7 +5,7 @@ tree detection in a forest starts from a canopy height model, so this family
 draws CHMs directly, with the tree tops that can be seen from above as the
 reference.  The blob markers of ``grove:pouringtrees``' generic defaults
 were tuned on its seeds 0-9 (with real plots) and are validated on seeds
-100-104 (docs/accuracy.md).
+200-204 (docs/accuracy.md; seeds 100-104 were looked at while choosing).
 
 Each member is a stand type; ``seed`` draws a stand of it:
 
@@ -16,12 +16,14 @@ conifer_open       conical crowns 1.2-2.5 m in radius, 12-35 m high,
                    250-450 stems/ha, at least 3 m apart
 conifer_dense      crowns 1.0-2.0 m, 15-40 m, 700-1100 stems/ha, at least
                    2 m apart (tall, narrow trees a few metres apart)
-conifer_clumped    clumps of 2-4 conifers 1.8-3 m apart, clumps at least 6 m
-                   apart, 1.2-2.2 m crowns, 12-30 m
+conifer_clumped    clumps of 2-4 conifers 1.8-3 m from the clump's first tree,
+                   clump centres at least 6 m apart (trees of two clumps may
+                   stand closer), 1.2-2.2 m crowns, 12-30 m
 broadleaf          rounded crowns 3-6 m in radius, 12-28 m, 3-5 branch
                    bumps of 0.3-1.0 m on each (several maxima per crown),
                    80-200 stems/ha, at least 5 m apart
-mixed              conifers and broadleaf trees half and half
+mixed              conifers (crowns 1.2-2.5 m) and broadleaf trees (3-5 m) half
+                   and half, 250-400 stems/ha, at least 3 m apart, 12-32 m
 two_storey         tall conifers (25-40 m, crowns 2-3 m) over a younger
                    storey (6-12 m, crowns 1-1.8 m) in their gaps
 =================  ==========================================================
@@ -29,14 +31,16 @@ two_storey         tall conifers (25-40 m, crowns 2-3 m) over a younger
 Every scene also varies the height noise (standard deviation 0.05-0.3 m),
 lidar pits (1-8 % of the canopy cells fall 30-90 % of the way to the
 ground, as first-return CHMs show) and the crown shape (a cone's exponent
-0.8-1.6; the crown's depth 40-70 % of the height).  The CHM is drawn at
+0.8-1.6; a conifer crown's depth 40-70 % of the height, a broadleaf
+dome's 20-35 %).  The CHM is drawn at
 0.25 m and coarsened by the highest value of each block for 0.5 and 1 m
 cells (``cell``).
 
-Reference trees: the trees whose apex is not overtopped by a neighbour's
-crown (their own crown is the highest at the apex's cell), 5 m high or
-more, more than 2 m inside the scene.  Suppressed trees are in
-``all_tops`` only.  Score detections in the same window
+Reference trees: the trees that show a top of their own (their crown is
+the highest at the apex's cell, and that cell is a local maximum of the
+noise-free canopy, not the shoulder of a taller crown), 5 m high or more,
+more than 2 m inside the scene; ``heights`` are their drawn apex heights.
+Suppressed trees are in ``all_tops`` only.  Score detections in the same window
 (:meth:`ForestCHM.scored`): trees drawn outside the scene reach into its rim.
 """
 
@@ -62,6 +66,10 @@ FOREST_FAMILY: Dict[str, str] = {
     "mixed": "conifers and broadleaf trees half and half",
     "two_storey": "tall conifers (25-40 m) over a younger storey (6-12 m) in their gaps",
 }
+
+#: a fixed random stream per member, so that a new member changes no other stand
+_MEMBER_STREAM = {"conifer_open": 1, "conifer_dense": 2, "conifer_clumped": 3, "broadleaf": 4,
+                  "mixed": 5, "two_storey": 6}
 
 _X0, _Y0 = 500000.0, 5400000.0
 _BASE_CELL = 0.25
@@ -191,10 +199,11 @@ def forest_member(member: str, seed: int, size: float = 60.0, cell: float = 0.25
         raise InputError(f"Unknown forest member '{member}': expected one of {', '.join(FOREST_FAMILY)}.")
     if f < 1 or abs(f * _BASE_CELL - cell) > 1e-9:
         raise InputError(f"The cell must be a multiple of {_BASE_CELL} m (got {cell}).")
-    rng = np.random.default_rng([seed, sorted(FOREST_FAMILY).index(member)])
+    rng = np.random.default_rng([seed, _MEMBER_STREAM[member]])
     xy, h, r, kind = _stand(member, rng, size)
     n = int(round(size / _BASE_CELL))
     n -= n % f
+    ext = n * _BASE_CELL                                   # the CHM's side (m), size rounded down
     c = (np.arange(n) + 0.5) * _BASE_CELL
     yy, xx = np.meshgrid(c[::-1], c, indexing="ij")       # row 0 north
     chm = np.zeros((n, n), dtype=np.float64)
@@ -202,8 +211,8 @@ def forest_member(member: str, seed: int, size: float = 60.0, cell: float = 0.25
     p = rng.uniform(0.8, 1.6)                              # the cones' exponent, per scene
     for i in np.argsort(h):
         rad = r[i]
-        r0 = max(int((size - xy[i, 1]) / _BASE_CELL - rad / _BASE_CELL) - 1, 0)
-        r1 = min(int((size - xy[i, 1]) / _BASE_CELL + rad / _BASE_CELL) + 2, n)
+        r0 = max(int((ext - xy[i, 1]) / _BASE_CELL - rad / _BASE_CELL) - 1, 0)
+        r1 = min(int((ext - xy[i, 1]) / _BASE_CELL + rad / _BASE_CELL) + 2, n)
         c0 = max(int(xy[i, 0] / _BASE_CELL - rad / _BASE_CELL) - 1, 0)
         c1 = min(int(xy[i, 0] / _BASE_CELL + rad / _BASE_CELL) + 2, n)
         if r0 >= r1 or c0 >= c1:
@@ -228,6 +237,9 @@ def forest_member(member: str, seed: int, size: float = 60.0, cell: float = 0.25
         win[top] = z[top]
         owner[r0:r1, c0:c1][top] = i
     canopy = chm > 0
+    from scipy import ndimage
+
+    peak = chm >= ndimage.maximum_filter(chm, size=3, mode="constant", cval=0.0) - 1e-9
     chm = chm + rng.normal(0.0, rng.uniform(0.05, 0.3), chm.shape) * canopy
     pits = canopy & (rng.random(chm.shape) < rng.uniform(0.01, 0.08))
     chm[pits] *= 1.0 - rng.uniform(0.3, 0.9, int(pits.sum()))
@@ -235,12 +247,14 @@ def forest_member(member: str, seed: int, size: float = 60.0, cell: float = 0.25
     if f > 1:
         chm = chm.reshape(n // f, f, n // f, f).max(axis=(1, 3))
     grid = GridSpec(_X0, _Y0 + n * _BASE_CELL, cell, n // f, n // f)
-    inside = (xy[:, 0] > 2) & (xy[:, 0] < size - 2) & (xy[:, 1] > 2) & (xy[:, 1] < size - 2)
-    row = np.clip(((size - xy[:, 1]) / _BASE_CELL).astype(int), 0, n - 1)
+    inside = (xy[:, 0] > 2) & (xy[:, 0] < ext - 2) & (xy[:, 1] > 2) & (xy[:, 1] < ext - 2)
+    row = np.clip(((ext - xy[:, 1]) / _BASE_CELL).astype(int), 0, n - 1)
     col = np.clip((xy[:, 0] / _BASE_CELL).astype(int), 0, n - 1)
-    visible = inside & (owner[row, col] == np.arange(len(h))) & (h >= 5.0)
+    # a reference shows a top of its own: its crown is the highest at its apex's cell and that
+    # cell is a local maximum of the noise-free canopy (not a shoulder of a taller crown)
+    visible = inside & (owner[row, col] == np.arange(len(h))) & peak[row, col] & (h >= 5.0)
     absolute = xy + np.array([_X0, _Y0])
     return ForestCHM(chm=chm, grid=grid, tops=absolute[visible], heights=h[visible],
                      species=np.where(kind[visible] == 1, "broadleaf", "conifer").astype(object),
                      all_tops=absolute[inside],
-                     window=(_X0 + 2.0, _Y0 + 2.0, _X0 + size - 2.0, _Y0 + size - 2.0))
+                     window=(_X0 + 2.0, _Y0 + 2.0, _X0 + ext - 2.0, _Y0 + ext - 2.0))

@@ -1,7 +1,7 @@
 """The generated forest family (grove.synthetic.forests) and grove:pouringtrees' defaults on it.
 
 The blob markers of the generic defaults were chosen on the family's seeds 0-9 (and on real plots);
-the benchmark validates on seeds 100-104; seed 7 here is a tuning seed, so these are regression
+the benchmark validates on seeds 200-204; seed 7 here is a tuning seed, so these are regression
 tests of the chosen defaults, not validation figures.
 """
 
@@ -22,8 +22,8 @@ def test_a_member_is_a_repeatable_stand_with_its_visible_tops():
     a, b = forest_member("two_storey", 3), forest_member("two_storey", 3)
     assert np.array_equal(a.chm, b.chm) and np.array_equal(a.tops, b.tops)
     assert a.chm.shape == (240, 240) and a.grid.cell == 0.25 and a.chm.dtype == np.float32
-    # the young storey's trees overtopped by a tall crown are not references
-    assert len(a.all_tops) > len(a.tops) > 100 and set(a.species) == {"conifer"}
+    # the young storey's trees overtopped by a tall crown, or on its shoulder, are not references
+    assert len(a.all_tops) == 165 and len(a.tops) == 132 and set(a.species) == {"conifer"}
     assert np.all(a.heights >= 5.0) and np.all(a.scored(a.tops))
     # a coarser CHM is the highest value of each block of the same stand
     c = forest_member("two_storey", 3, cell=1.0)
@@ -39,8 +39,8 @@ def test_a_member_is_a_repeatable_stand_with_its_visible_tops():
 
 @pytest.mark.parametrize("member, defaults, before, baseline", [
     ("conifer_dense", 1.0, 0.638, 0.829),      # tall, narrow trees 2 m and more apart
-    ("conifer_clumped", 0.935, 0.541, 0.705),  # clumps of 2-4 trees 1.8-3 m apart
-    ("conifer_open", 0.993, 0.941, 0.985),
+    ("conifer_clumped", 0.94, 0.58, 0.71),     # clumps of 2-4 trees 1.8-3 m apart
+    ("conifer_open", 1.0, 0.893, 0.947),
 ])
 def test_blob_markers_keep_close_conifers_apart(member, defaults, before, baseline):
     """Measured: the defaults (blob markers), the defaults before them, lidR's lmf(ws = 3)."""

@@ -92,9 +92,10 @@ slopes, undergrowth, gaps, holes, broadleaf trees).  ``grove:pouringtrees``
 conifer plots (NEON, MixedConifer) the automatic variant
 (:data:`AUTO_PARAMS`) was no better, and the palm rules (shape merging)
 merge small conifers into their neighbours.  Since 0.1.0 it marks crowns with
-blob markers at 0.25 s and makes a tree of a marker without a top (0.6 s):
-chosen on the tuning plots by the worst margin over lidR's ``lmf(ws = 3)``
-(the UAS clips' narrow conifers, 0.80 -> 0.87 recall; docs/accuracy.md).
+blob markers at 0.18 s and makes a tree of a marker without a top (0.6 s):
+chosen on the tuning plots and generated forests by the worst margin over
+lidR's ``lmf(ws = 3)`` (the UAS clips' narrow conifers, 0.80 -> 0.94 recall;
+docs/accuracy.md).
 """
 
 from __future__ import annotations
@@ -210,7 +211,7 @@ class PouringParams:
     marker_scale : float
         Blob markers: sigma of the scale-normalised Laplacian of Gaussian as
         a fraction of the crown spacing ``s``; a top-window or shape merge of
-        two groups that each hold one of its maxima is refused.  Default 0.25
+        two groups that each hold one of its maxima is refused.  Default 0.18
         (0 = off); palms 0.28 (see :func:`blob_markers`).
     min_top_distance : float
         Two tops closer than ``min_top_distance * s(h)`` (``h`` the lower
