@@ -674,3 +674,35 @@ def test_a_crown_scale_survives_json():
     assert scale.valid and math.isnan(scale.lattice_spacing)          # NaN in JSON and back
     back = core.trees.pouring.CrownScale.from_dict(json.loads(json.dumps(asdict(scale))))
     assert back == scale
+
+
+def test_the_fast_maxima_and_parts_are_the_reference_definitions():
+    """The crown-scale maxima test their disc window at the 3 x 3 maxima only, and the top regions'
+    connected parts come from a raster labelling: both equal the plain definitions (a full disc
+    maximum filter; a graph of same-segment 8-neighbours) on random rasters with NaN, ties and
+    segments that touch, diagonals included."""
+    from scipy import ndimage
+
+    P = core.trees.pouring
+    rng = np.random.default_rng(5)
+    for k in range(60):
+        h, w = rng.integers(1, 40, 2)
+        s = np.round(rng.normal(5, 2, (h, w)), 1).astype(np.float32)   # ties
+        s[rng.random((h, w)) < 0.1] = np.nan
+        radius = float(rng.choice([0.0, 1.0, 1.5, 2.0, 2.5, 3.7]))
+        v = np.where(np.isfinite(s), s, -np.inf)
+        peak = (v >= ndimage.maximum_filter(v, size=3, mode="constant", cval=-np.inf)) & (v >= 4.0)
+        if radius > 1.5:
+            q = int(np.floor(radius))
+            yy, xx = np.mgrid[-q:q + 1, -q:q + 1]
+            peak &= v >= ndimage.maximum_filter(v, footprint=yy * yy + xx * xx <= radius * radius,
+                                                mode="constant", cval=-np.inf)
+        assert P._maxima(s, 4.0, radius, count_only=True) == ndimage.label(peak, np.ones((3, 3)))[1]
+        seg = rng.integers(0, 4, (h, w))
+        idx = np.flatnonzero(seg.ravel() > 0)
+        lab = seg.ravel()[idx]
+        fast = P._segment_components(idx, lab, h, w)
+        slow = P._segment_graph_components(idx, lab, h, w)
+        # the same partition: a one-to-one map between the two labellings
+        pairs = np.unique(np.column_stack([fast, slow]), axis=0)
+        assert len(pairs) == len(np.unique(fast)) == len(np.unique(slow)), k
