@@ -115,18 +115,19 @@ class ForestCHM:
 
 def _disc_points(rng, lo, hi, n_max, dmin, existing=None):
     """Up to ``n_max`` uniform points in the square [lo, hi]² at least ``dmin`` apart (dart throwing)."""
-    pts = [] if existing is None else [tuple(p) for p in existing]
-    start = len(pts)
-    tries = 0
-    while len(pts) - start < n_max and tries < 60 * n_max:
+    start = 0 if existing is None else len(existing)
+    pts = np.empty((start + max(n_max, 0), 2), dtype=np.float64)
+    if start:
+        pts[:start] = existing
+    k, tries = start, 0
+    while k - start < n_max and tries < 60 * n_max:
         tries += 1
         p = rng.uniform(lo, hi, 2)
-        if pts:
-            a = np.asarray(pts)
-            if np.min(np.hypot(a[:, 0] - p[0], a[:, 1] - p[1])) < dmin:
-                continue
-        pts.append((float(p[0]), float(p[1])))
-    return np.asarray(pts[start:], dtype=np.float64).reshape(-1, 2)
+        if k and np.min(np.hypot(pts[:k, 0] - p[0], pts[:k, 1] - p[1])) < dmin:
+            continue
+        pts[k] = p
+        k += 1
+    return pts[start:k].copy()
 
 
 def _stand(member, rng, size):

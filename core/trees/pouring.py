@@ -1495,7 +1495,7 @@ def _segment_components(idx, lab, H, W):
     """
     from scipy import ndimage
 
-    img = np.zeros(H * W, dtype=np.int64)
+    img = np.zeros(H * W, dtype=np.int32)           # segment ids fit (pour's int32 raster)
     img[idx] = lab
     img = img.reshape(H, W)
     parts, n_parts = ndimage.label(img > 0, structure=np.ones((3, 3), bool))
