@@ -303,6 +303,9 @@ def add_orchard_parameters(alg):
     alg.addParameter(_compat.set_advanced(QgsProcessingParameterBoolean(
         "DETREND", alg.tr("Remove the site's mean tilt before the cloths (with the refinement)"),
         defaultValue=True)))
+    alg.addParameter(_compat.set_advanced(QgsProcessingParameterBoolean(
+        "FLATTEN", alg.tr("Fine cloth over the heights above the band's ground (with the refinement)"),
+        defaultValue=True)))
     number(alg, "NEIGHBOURHOOD",
            alg.tr("Neighbourhood prior strength (points, with the refinement; 0 = off)"), 3.0,
            minimum=0.0, advanced=True)
@@ -323,6 +326,7 @@ def orchard_params_from(alg, parameters, context):
         coarse_scene=alg.parameterAsEnum(parameters, "COARSE_SCENE", context),
         prior=prior, alpha=alpha, beta=beta, refine=refine,
         detrend=alg.parameterAsBool(parameters, "DETREND", context) if refine else None,
+        flatten=alg.parameterAsBool(parameters, "FLATTEN", context) if refine else None,
         neighbourhood=alg.parameterAsDouble(parameters, "NEIGHBOURHOOD", context) if refine else None,
         **({"side_step": alg.parameterAsDouble(parameters, "SIDE_STEP", context)} if refine else {}),
         ground_method=ground_method(alg, parameters, context), **num)

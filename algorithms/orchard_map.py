@@ -21,6 +21,7 @@ class OrchardMapAlgorithm(GroveAlgorithm):
     PRIOR = "PRIOR"
     REFINE = "REFINE"
     DETREND = "DETREND"
+    FLATTEN = "FLATTEN"
     NEIGHBOURHOOD = "NEIGHBOURHOOD"
     SIDE_STEP = "SIDE_STEP"
     GROUND_METHOD = "GROUND_METHOD"

@@ -34,6 +34,7 @@ class OrchardMapTilesAlgorithm(GroveAlgorithm):
     REFINE = "REFINE"
     GROUND_METHOD = "GROUND_METHOD"
     DETREND = "DETREND"
+    FLATTEN = "FLATTEN"
     NEIGHBOURHOOD = "NEIGHBOURHOOD"
     SIDE_STEP = "SIDE_STEP"
     OUTPUT = "OUTPUT"

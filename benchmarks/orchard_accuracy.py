@@ -11,9 +11,11 @@ mapped with ``grove.core.occupancy.orchard_map`` in four variants:
 * the neighbourhood prior off (``neighbourhood=0``, the paper's per-cell
   Beta posterior) / on (``neighbourhood=STRENGTH`` points),
 * for reference, Grove's refinement as it was before (no detrend, column
-  gap 0.5 m, no neighbourhood prior), and
+  gap 0.5 m, no neighbourhood prior),
 * the default: the refinement, the side rule and the neighbourhood prior over the
-  adaptive ground (``ground_method='adaptive'``) instead of the coarse cloth,
+  adaptive ground (``ground_method='adaptive'``) instead of the coarse cloth, the
+  fine cloth over the heights above that ground (``flatten``), and
+* ``flat fine cloth``: the default before, the fine cloth over the elevations,
 
 and scored against the generator's truth:
 
@@ -55,10 +57,11 @@ VARIANTS = {             # name -> (OrchardMapParams overrides, neighbourhood st
     "refine": (dict(refine=True, ground_method="csf"), 0.0),
     "refine + nb": (dict(refine=True, ground_method="csf"), STRENGTH),
     "refine before": (dict(refine=True, detrend=False, column_gap=0.5, side_step=0.0,
-                           ground_method="csf"), 0.0),
+                           ground_method="csf", flatten=False), 0.0),
     "no sides": (dict(side_step=0.0), STRENGTH),       # the default before the side rule
     "nb 1": (dict(), STRENGTH),            # the side rule with the former neighbourhood strength
     "default": (dict(), None),             # refine + sides + nb (its default strength), adaptive ground
+    "flat fine cloth": (dict(flatten=False), None),   # the default before the fine cloth ran over heights
 }
 THRESHOLDS = np.round(np.arange(0.0, 1.0001, 0.005), 3)     # grid for the fixed-threshold choice
 
@@ -117,9 +120,11 @@ def with_fixed(rows, fixed):
     return rows
 
 
-def run_scene(core, member, seed, density, variants, extra=None):
-    """Rows (dict per variant) of one scene."""
+def run_scene(core, member, seed, density, variants, extra=None, relief_factor=1.0):
+    """Rows (dict per variant) of one scene (its terrain relief times ``relief_factor``)."""
     p = core.orchard_family_member(member, seed, density=density)
+    if relief_factor != 1.0:
+        p = replace(p, terrain_relief=p.terrain_relief * relief_factor)
     s = core.make_orchard(p, seed=seed)
     origin = np.floor(s.xyz.min(axis=0))
     rows = []
@@ -179,6 +184,9 @@ def main(argv=None):
     ap.add_argument("--variants", default=None,
                     help="comma separated names of VARIANTS (default: all)")
     ap.add_argument("--json", default=None, help="append raw rows to this JSON-lines file (resumes)")
+    ap.add_argument("--relief-factor", type=float, default=1.0,
+                    help="multiply every scene's terrain relief (a hillier copy of the family; 8 in "
+                         "docs/accuracy.md)")
     ap.add_argument("--tuning", default=None,
                     help="JSON-lines rows of the tuning seeds (made with --json): fixed thresholds "
                          "are chosen on them and reported on --seeds")
@@ -200,7 +208,7 @@ def main(argv=None):
                 if (mem, seed, d) in done:
                     continue
                 t0 = time.perf_counter()
-                new = run_scene(core, mem, seed, d, variants)
+                new = run_scene(core, mem, seed, d, variants, relief_factor=a.relief_factor)
                 rows.extend(new)
                 if a.json:
                     with open(a.json, "a") as fh:

@@ -67,11 +67,14 @@ classifyground: >-
   the same order, every other dimension, VLR and the CRS unchanged), optionally the <b>terrain model
   (DTM)</b> as a GeoTIFF at the grid cell, and the numbers of ground (GROUND_COUNT) and off-ground
   (OFFGROUND_COUNT) points.</p><h3>Accuracy</h3><p>ISPRS filter-test samples 11-71 (8 of the 15),
-  one parameter set: total error 3.97 % on average when each sample is classified with the parameters
-  chosen on the other seven (leave-one-out; the official CSF's best single set: 13.6 %), 3.42 % with
+  one parameter set: total error 3.99 % on average when each sample is classified with the parameters
+  chosen on the other seven (leave-one-out; the official CSF's best single set: 13.6 %), 3.35 % with
   the defaults, which were chosen on all eight. Under the canopy of generated orchards and plantations
   (validation scenes) the terrain is 0.02-0.14 m from the truth, also on 20-45 % slopes, where a 2 m
-  cloth hangs metres below. See docs/accuracy.md.</p><p>Reference: Pingel, T. J., Clarke, K. C. &amp;
+  cloth hangs metres below. The edge planes are fitted to the cells next to each edge, so ground that
+  rises or falls in waves up to the edge of a clipped plot is followed there (on a generated orchard
+  with 10 m of rolling relief the terrain within 4 m of the edges lay 0.3-3.5 m too low while they
+  were fitted 24-72 m in). See docs/accuracy.md.</p><p>Reference: Pingel, T. J., Clarke, K. C. &amp;
   McBride, W. A. (2013), An improved simple morphological filter for the terrain classification of
   airborne LIDAR data, ISPRS Journal of Photogrammetry and Remote Sensing 77, 21-30.</p>
 classifymultiscale: >-
@@ -288,7 +291,7 @@ orchardmap: >-
   keeps a vote: a point is off-ground when it is more than the fine threshold above the smoothed cloth
   <i>or</i> 0.5 m or more above the plain one. And a ground point lying the fine threshold (0.2 m) or more
   below an off-ground point of its own map cell counts as off-ground: it is the foot of a bush wall or
-  lies under a canopy, not driveable ground. The three settings below also belong to the refinement. Off:
+  lies under a canopy, not driveable ground. The four settings below also belong to the refinement. Off:
   the paper's rule, cloths and prior, off-ground when |height above the plain fine cloth| &ge; the fine
   threshold; with GROUND_METHOD 0 exactly what the graphical model computes. On the orchard family of docs/accuracy.md the
   paper's rule falls to min(precision, recall) 0.33 in alleys of tall grass; with the refinement the worst
@@ -298,7 +301,17 @@ orchardmap: >-
   their meaning. A cloth dropped onto a 15-25 % slope hangs metres below the uphill part of the cloud and
   makes the ground there an obstacle; with the tilt removed, such slopes map as well as flat sites
   (min(P, R) 0.66-0.78 before, 0.97-0.99 after). Tilts under 2 % are left alone, so nearly flat sites get
-  exactly the method's cloths. The log says when a tilt was removed.</dd><dt>Neighbourhood prior
+  exactly the method's cloths. The log says when a tilt was removed.</dd><dt>Fine cloth over the heights
+  above the band's ground (FLATTEN; with the refinement, advanced, default on)</dt><dd>The fine cloth
+  is simulated over the kept points' heights above the ground under the height band instead of their
+  elevations, so it meets a flat cloud whatever the terrain. Over the elevations, on rolling ground
+  the cloth bridges hollows and cuts crests (removing the mean tilt does not help there), and it
+  starts at the lowest kept point, so where the ground lies higher it falls farther and lands
+  harder. On the orchard family's validation scenes the worst orchard on rolling ground rose from
+  min(P, R) 0.62-0.65 to 0.97-0.99, and the family's worst case moved by &minus;0.003 to +0.013 (low
+  bushes in tall grass, the hardest member either way); on a hillier copy of the family (8 times the
+  relief) the worst scene rose from 0.47-0.51 to 0.87-0.89. In tiles it also makes every tile's fine
+  cloth start where one run's over the whole area does.</dd><dt>Neighbourhood prior
   strength (NEIGHBOURHOOD; points, with the refinement, advanced, default 3, 0 = off)</dt><dd>At 600
   points/m&sup2; a 5 cm cell holds one or two points and says little by itself: a bush cell whose only
   point is a ground point seen through the foliage reads as free. With a strength s &gt; 0 each cell's prior
@@ -753,7 +766,8 @@ orchardmaptiles: >-
   threshold (m, default 0.2), Cell size (m, default 0.05)</dt><dd>As in grove:orchardmap.</dd><dt>Prior
   (default: data-driven), Alpha, Beta (advanced, manual prior, default 1)</dt><dd>As in grove:orchardmap;
   the data-driven prior is that of the whole area.</dd><dt>Grove refinement (advanced, default on), Remove
-  the site's mean tilt (DETREND; advanced, default on), Neighbourhood prior strength (NEIGHBOURHOOD;
+  the site's mean tilt (DETREND; advanced, default on), Fine cloth over the heights above the band's
+  ground (FLATTEN; advanced, default on), Neighbourhood prior strength (NEIGHBOURHOOD;
   points, advanced, default 3), Obstacle sides (SIDE_STEP; m, advanced, default 0.1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
   buffer; the neighbourhood of a cell on a tile's edge includes the neighbouring tile's cells.</dd><dt>Tile size (TILE_SIZE; m, default 0 = automatic)</dt><dd>Snapped to a
   multiple of the cell size and of both cloth resolutions, so that the tiles' maps lie on one grid.

@@ -312,6 +312,8 @@ ORCHARD_FAMILY: Dict[str, str] = {
     "tall_wide": "tall 1.8-2.5 m, wide bushes on rows 3.5-4.5 m apart, grass patches",
     "gappy": "rows with 20-35 % of the bushes missing, often in runs, tall grass in the gaps",
     "slope": "a 12-25 % slope with 2-4 m of relief, tall-grass alleys",
+    "rolling": "rolling ground: 4-12 m of relief in waves 25-250 m long (local slopes up to about "
+               "40 %) on a mean tilt under 8 %, tall-grass patches and alleys",
 }
 
 # member -> parameter ranges: (lo, hi) is drawn uniformly, anything else is taken as is
@@ -349,6 +351,10 @@ _FAMILY_RANGES: Dict[str, Dict[str, object]] = {
                   bush_height_mean=(1.0, 2.0), bush_width_mean=(0.8, 1.3),
                   slope=(12.0, 25.0), terrain_relief=(2.0, 4.0), tall_grass_rows=(0.2, 0.4),
                   tall_grass_height=(0.35, 0.5)),
+    "rolling": dict(row_spacing_min=(2.4, 3.0), row_spacing_max=(3.4, 4.5),
+                    bush_height_mean=(0.9, 2.0), bush_width_mean=(0.8, 1.3),
+                    slope=(0.0, 8.0), terrain_relief=(4.0, 12.0), tall_grass_fraction=(0.1, 0.25),
+                    tall_grass_rows=(0.1, 0.3), tall_grass_height=(0.35, 0.5)),
 }
 _FAMILY_DENSITY = (400.0, 3000.0)
 _FAMILY_SIZE = (30.0, 36.0)
@@ -362,7 +368,8 @@ def orchard_family_member(member, seed: int, density: float | None = None,
     ``_FAMILY_RANGES`` in the source): row spacing 2.4-4.5 m, mean bush
     height 0.8-2.5 m, dense (overlapping, opaque) and sparse (separate,
     see-through) walls, tall grass in patches and along whole alleys (up to
-    0.6 m), gaps in the rows, slopes up to 25 %.  The scene is 30-36 m on
+    0.6 m), gaps in the rows, slopes up to 25 %, rolling ground with up to
+    12 m of relief.  The scene is 30-36 m on
     each side (a few seconds per map); the density is log-uniform in
     400-3000 points per m^2 unless given.  The layout does not depend on
     the density, so one ``(member, seed)`` at several densities gives the

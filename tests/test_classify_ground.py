@@ -63,8 +63,9 @@ def test_isprs_total_error_with_the_defaults(isprs_errors):
         assert total < CSF_BEST[name], (name, total)
     mean = np.mean([v[0] for v in isprs_errors.values()])
     assert mean <= 5.0, mean
-    # the numbers of docs/accuracy.md (defaults chosen on these 8: see its leave-one-out table)
-    assert mean == pytest.approx(3.42, abs=0.02)
+    # the numbers of docs/accuracy.md (defaults chosen on these 8: see its leave-one-out table);
+    # 3.42 before the edge planes were fitted next to the edges
+    assert mean == pytest.approx(3.35, abs=0.02)
 
 
 # -- the core verb on hand-made scenes ---------------------------------------------------------
@@ -81,6 +82,29 @@ def test_box_on_slope_and_low_outliers():
     xs = np.linspace(26, 34, 9)                     # the terrain under the box: the plane
     est = r.surface.height_at(xs, np.full_like(xs, 30.0))
     assert np.abs(est - 0.1 * xs).max() < 0.1
+
+
+def test_rolling_ground_is_followed_to_the_edges():
+    """Waves of 5.5 m relief across a 36 m square, rows of 1.2 m bushes: ground to the edge.
+
+    Measured: ground points called ground 0.968 within 2 m of the edges and 1.0 farther in
+    (|height| p99 0.69 / 0.22 / 0.08 m at 0-2 / 2-4 / 4+ m from the edge); with the edge
+    planes fitted 24-72 m in from the edge (before), 0.43 / 0.51 / 0.84 and up to 4.4 m off.
+    """
+    rng = np.random.default_rng(4)
+    n = 36 * 36 * 20
+    xy = rng.uniform(0, 36, (n, 2))
+    terrain = 3.0 * np.sin(2 * np.pi * xy[:, 0] / 60.0 + 0.4) + 2.5 * np.cos(2 * np.pi * xy[:, 1] / 45.0)
+    bush = (np.mod(xy[:, 0], 3.5) < 1.0) & (rng.uniform(size=n) < 0.7)
+    z = terrain + rng.normal(0, 0.02, n)
+    z[bush] += 1.2 * rng.uniform(0.6, 1.0, bush.sum())
+    r = core.classify_ground(np.column_stack([xy, z]), core.AdaptiveGround())
+    g = ~bush
+    edge = np.minimum.reduce([xy[:, 0], xy[:, 1], 36 - xy[:, 0], 36 - xy[:, 1]])
+    near, inner = g & (edge < 2), g & (edge >= 4)
+    assert r.ground[near].mean() >= 0.95 and r.ground[inner].mean() >= 0.999
+    assert np.percentile(np.abs(r.height[inner]), 99) < 0.1
+    assert not r.ground[bush].any()
 
 
 def test_numba_and_numpy_give_the_same_result_to_the_last_bit(monkeypatch):

@@ -164,8 +164,9 @@ def test_side_rule_on_low_bushes_in_tall_grass():
 
     The family's worst member (``low_grassy``, seed 100, which no default was
     chosen on) at 1500 points/m^2, under the default neighbourhood prior:
-    min(P, R) at the best threshold 0.896 without the rule, 0.928 with it;
-    the points it turns off-ground are mostly the bushes' own.
+    min(P, R) at the best threshold 0.887 without the rule, 0.914 with it
+    (0.896 and 0.928 while the fine cloth ran over the elevations, before
+    ``flatten``); the points it turns off-ground are mostly the bushes' own.
     """
     p = synthetic.orchard_family_member("low_grassy", 100, density=1500)
     s = synthetic.make_orchard(p, seed=100)
@@ -179,9 +180,39 @@ def test_side_rule_on_low_bushes_in_tall_grass():
         ground[step] = res.ground
     print(f"\nlow_grassy seed 100, 1500/m^2: min(P, R) {scores[0.0]:.4f} without the side rule, "
           f"{scores[0.1]:.4f} with it")
-    assert scores[0.1] >= 0.918 and scores[0.1] >= scores[0.0] + 0.025      # measured 0.928, +0.031
+    assert scores[0.1] >= 0.905 and scores[0.1] >= scores[0.0] + 0.02       # measured 0.914, +0.026
     turned = ground[0.0] & ~ground[0.1]
     assert not np.any(ground[0.1] & ~ground[0.0])          # the rule only adds off-ground points
     bush = np.count_nonzero(s.labels[turned] == 5) / np.count_nonzero(turned)
     print(f"{np.count_nonzero(turned)} points turned off-ground, {bush:.1%} of them bush")
-    assert bush >= 0.75                                                    # measured 0.791
+    assert bush >= 0.75                                                    # measured 0.819
+
+
+# --------------------------------------------------------------------------- rolling ground
+
+def test_fine_cloth_over_heights_on_rolling_ground():
+    """``rolling`` seed 2 (a tuning seed): 10 m of relief in waves, 600 points/m^2.
+
+    Over the elevations the fine cloth starts as one flat sheet at the lowest kept
+    point, bridges the hollows and cuts the crests: measured min(P, R) 0.770 at the
+    best threshold. Over the heights above the band's ground (the default,
+    ``flatten``) it meets a flat cloud: 0.985.
+    """
+    p = synthetic.orchard_family_member("rolling", 2, density=600)
+    assert 4 <= p.terrain_relief <= 12 and p.slope <= 8
+    s = synthetic.make_orchard(p, seed=2)
+    origin = np.floor(s.xyz.min(axis=0))
+    xyz = s.xyz - origin
+    assert core.OrchardMapParams().flatten_used and not core.OrchardMapParams(refine=False).flatten_used
+    score = {}
+    for flatten in (True, False):
+        res = core.orchard_map(xyz, origin, core.OrchardMapParams(flatten=flatten), keep_heights=True)
+        best = occupancy_best_threshold(res.map.mean(), s.truth.bush_cells(res.map.grid, "touched"))
+        score[flatten] = min(best["precision"], best["recall"])
+        if flatten:
+            # heights stay heights above the ground
+            g = res.ground & np.isin(s.labels, (2, 3))
+            hag = s.truth.height_above_ground(s.xyz[g])
+            assert np.median(np.abs(res.height[g] - hag)) < 0.05
+    print(f"\nrolling seed 2, 600/m^2: min(P, R) {score[True]:.4f} over heights, {score[False]:.4f} flat")
+    assert score[True] >= 0.97 and score[False] <= 0.8          # measured 0.985 and 0.770

@@ -314,7 +314,7 @@ def test_ground_tiles_in_feet_equal_the_single_cloud(shared_data, client, tmp_pa
 
 
 def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
-    """The mosaic is the single run's map (prior over the whole area) but near CSF's seams."""
+    """The mosaic is the single run's map (prior over the whole area): the same counts in every cell."""
     from grove.core import occupancy
     from grove.core.tiles import orchard_map_tiles
 
@@ -324,16 +324,32 @@ def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
                                counts=str(tmp_path / "counts.vrt"))
     single, _cloud = occupancy.orchard_map_file(scenes["orchard_whole"], params)
     prior = result.extra["prior"]
-    assert prior.alpha == pytest.approx(single.map.prior.alpha, rel=0.01)
-    assert prior.beta == pytest.approx(single.map.prior.beta, rel=0.01)
+    # measured: the same prior to the last bit (alpha 0.30688)
+    assert prior.alpha == pytest.approx(single.map.prior.alpha, rel=1e-4)
+    assert prior.beta == pytest.approx(single.map.prior.beta, rel=1e-4)
     share, cells = raster_agreement(single.map.mean(), single.map.grid, result.outputs["occupancy"], 0.01)
-    # measured 0.9962 (0.9948 before the fine cloth lay on the estate's lattice): the fine cloth
-    # starts at the lowest kept point of each tile, which a tile cannot know of the whole, and the
-    # neighbourhood prior (default) spreads each cell where the cloths differ to its 8 neighbours
-    assert cells > 100_000 and share >= 0.995
+    # measured 1.0 (186,809 cells); 0.9962 while the fine cloth ran over the elevations and
+    # started at each tile's lowest kept point, 0.9948 before the cloths lay on the estate's
+    # lattice. Over the heights it starts at the band's floor in every tile
+    assert cells > 100_000 and share >= 0.9999
     counts, _n = raster_agreement(single.map.n.astype(float), single.map.grid, result.outputs["counts"])
-    assert counts >= 0.99
+    assert counts == 1.0                               # measured: every cell's n the same
     assert result.extra["cells"] == pytest.approx(int(np.count_nonzero(single.map.n)), rel=0.005)
+
+
+def test_orchard_tiles_with_the_coarse_cloth_equal_the_single_cloud(scenes, client, tmp_path):
+    """The paper's coarse cloth under the band: each tile's starts at the estate's lowest point."""
+    from grove.core import occupancy
+    from grove.core.tiles import orchard_map_tiles
+
+    params = occupancy.OrchardMapParams(cell_size=0.2, ground_method="csf")
+    result = orchard_map_tiles(scenes["orchard"], str(tmp_path / "out"), params, tile_size=60,
+                               buffer=30, client=client, counts=str(tmp_path / "counts.tif"))
+    single, _cloud = occupancy.orchard_map_file(scenes["orchard_whole"], params)
+    counts, cells = raster_agreement(single.map.n.astype(float), single.map.grid, result.outputs["counts"])
+    # measured 1.0 (186,719 cells); 0.9994 (n) while each tile's coarse cloth started at its own
+    # lowest point
+    assert cells > 100_000 and counts >= 0.9999
 
 
 def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):

@@ -686,12 +686,19 @@ def _harmonic(z, known, kern=None, mon=None):
 # ------------------------------------------------------------------------------------ edge padding
 
 
+#: the cells an edge plane is fitted to: from this many cells in from the edge to before
+#: that many (1.5-7.5 m at the default 1.5 m cell; on grids under 3 cells deep, from 0).  Planes
+#: fitted farther in (16-47 cells before) and extrapolated to the edge missed curved ground
+#: by 0.3-3.5 m within 4 m of the edge of a 35 m scene with 10 m of rolling relief
+_EDGE_FIT = (1, 6)
+
+
 def _edge_planes(z, d0, pad, band):
     """``z`` padded by ``pad`` cells with planes fitted to ``d0`` near each edge.
 
     Along each edge, segments of ``band`` cells get the least-squares plane
-    of ``d0`` over the cells between ``band`` and ``3 band`` from that edge
-    (and ``band`` to either side); corners average the two sides.
+    of ``d0`` over the cells ``_EDGE_FIT`` from that edge (and ``band`` to
+    either side); corners average the two sides.
     """
     ny, nx = z.shape
     out = np.full((ny + 2 * pad, nx + 2 * pad), np.nan)
@@ -699,8 +706,8 @@ def _edge_planes(z, d0, pad, band):
     seg = max(band, 1)
     for side in range(4):
         n_along, depth = (nx, ny) if side < 2 else (ny, nx)
-        dmin = min(band, depth // 3)
-        dmax = max(min(3 * band, depth), dmin + 1)
+        dmin = min(_EDGE_FIT[0], depth // 3)
+        dmax = max(min(_EDGE_FIT[1], depth), dmin + 1)
         for a0 in range(0, n_along, seg):
             a1 = min(a0 + seg, n_along)
             lo_a, hi_a = max(0, a0 - band), min(n_along, a1 + band)

@@ -15,7 +15,9 @@ runs on a cloud held in memory (the intermediate clouds are index arrays):
 
 Both cloths come from the staged cloth simulation of
 :mod:`grove.core.ground.csf` (simulate, optionally slope-smooth, heights of
-points); the refinement's two cloths come from one simulation.
+points); the refinement's two cloths come from one simulation, which by
+default runs over the kept points' heights above the step-1 ground instead
+of their elevations (``OrchardMapParams.flatten``).
 """
 
 from __future__ import annotations
@@ -398,6 +400,21 @@ class OrchardMapParams:
         400 / 600 points/m^2 rose from 0.878 / 0.897 (strength 1) to
         0.895 / 0.913 (3); beyond 3 it gained 0.002 per point while more
         scenes lost, and 3000 points/m^2 lost.
+    flatten : bool or None
+        Run the fine cloth over the points' heights above the ground under
+        the band (step 1) instead of their elevations; ``None`` (default)
+        follows ``refine``.  The fine cloth then meets a flat cloud on any
+        terrain: on rolling ground a cloth dropped onto the elevations
+        bridges the hollows and cuts the crests (the mean tilt's removal
+        does not help there), and starts at the lowest kept point, so the
+        parts over higher ground fall farther and land faster.  Over the
+        heights every part starts at the band's floor (``-below_tolerance``)
+        and falls the same short way, and a tile's fine cloth starts where
+        one run's over the estate does.  Chosen on the orchard family's
+        tuning seeds (0-3, with the adaptive ground's edge planes next to
+        the edges): the worst case of the eight members rose from 0.777 /
+        0.770 / 0.792 / 0.794 / 0.806 (400-3000 points/m^2, rolling ground)
+        to 0.911 / 0.923 / 0.948 / 0.950 / 0.954 (docs/accuracy.md).
     """
 
     coarse_scene: int = 1
@@ -424,6 +441,12 @@ class OrchardMapParams:
     ground_method: str = GROUND_ADAPTIVE
     detrend: Optional[bool] = None
     neighbourhood: Optional[float] = None
+    flatten: Optional[bool] = None
+
+    @property
+    def flatten_used(self) -> bool:
+        """Whether the fine cloth runs on the heights above the band's ground (``flatten``, or ``refine``)."""
+        return bool(self.refine) if self.flatten is None else bool(self.flatten)
 
     @property
     def detrend_used(self) -> bool:
@@ -530,7 +553,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     2. drop points lower than ``-below_tolerance`` or higher than
        ``max_height``;
     3. fine cloth simulation of the kept points (``fine_resolution``,
-       ``fine_threshold``): ground / off-ground, by the paper's rule or by
+       ``fine_threshold``; with ``params.flatten_used`` over their heights
+       above the step-1 ground): ground / off-ground, by the paper's rule or by
        Grove's two-cloth rule, side rule (:func:`_obstacle_sides`) and column
        rule (``params.refine``, see :class:`OrchardMapParams`);
     4. counts per ``cell_size`` cell and the Beta posterior mean (see
@@ -564,12 +588,17 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         instead of copied, which saves one copy of the cloud: 2.4 GB at 100
         million points).  The caller must not use ``xyz`` afterwards.
     progress, is_cancelled : callable, optional
-    lattice : (x, y), optional
+    lattice : (x, y) or (x, y, z), optional
         Absolute coordinates (metres) of the corner of the estate that
         ``xyz`` is a tile of: the cloths' nodes are laid on the estate's
         lattice (see :func:`~grove.core.ground.csf.simulate_cloth`), so
-        that the tiles' cloths share their nodes.  Default: each cloth on
-        the points' own corner, as the official CSF.
+        that the tiles' cloths share their nodes, and with z (the estate's
+        lowest point) the coarse cloth (``ground_method='csf'``) starts at
+        that height, as one run's over the estate would (not after a
+        detrend: a tile's tilt is its own).  Default: each cloth on the
+        points' own corner, as the official CSF.  The fine cloth starts at
+        the band's floor with ``params.flatten_used``, else at the lowest
+        kept point (a tile's own).
 
     Returns
     -------
@@ -607,7 +636,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     lo, hi = bbox(pts) if any_ignored else box_all
     occupancy_grid_spec(lo[0] + origin[0], lo[1] + origin[1], hi[0] + origin[0], hi[1] + origin[1],
                         params.cell_size, budget)
-    rel = None if lattice is None else (float(lattice[0]) - origin[0], float(lattice[1]) - origin[1])
+    rel = None if lattice is None else tuple(float(v) - o for v, o in zip(lattice, origin))
     plane = None
     if params.detrend_used:
         pa, pb, _pc = ground_plane(pts, bounds=(lo, hi))
@@ -617,6 +646,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                 pts = pts.copy()
             _remove_plane(pts, pa, pb)
             lo, hi = bbox(pts)
+            if rel is not None:
+                rel = rel[:2]         # heights in the tile's own tilted frame: no estate's lowest
 
     # 1. coarse pass
     t0 = time.perf_counter()
@@ -655,6 +686,9 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         kern = kernels(pts.shape[0])
         kept_pts = kern.take_rows(pts, keep_use, 2 * threads()) if kern is not None else pts[keep_use]
     del pts
+    if params.flatten_used:
+        # the fine cloth over the heights above the ground under the band: a flat cloud on any terrain
+        kept_pts[:, 2] = h_coarse[keep_use]
     sides = params.refine and params.side_step > 0
     h_kept = h_coarse[keep_use] if sides else None
     if not keep_heights:
@@ -668,6 +702,10 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                           class_threshold=params.fine_threshold, iterations=params.iterations,
                           time_step=params.time_step)
     t = np.float32(params.fine_threshold)
+    rel_fine = None if rel is None else rel[:2]
+    if params.flatten_used:
+        # the cloth starts at the band's floor in every tile (all kept heights lie above it)
+        kb = (np.array([kb[0][0], kb[0][1], min(-params.below_tolerance, float(kb[0][2]))]), kb[1])
     # the map cells of the kept points do not depend on the fine cloth: they are
     # computed on a second thread meanwhile (the cloth simulation itself runs on one)
     from concurrent.futures import ThreadPoolExecutor
@@ -677,7 +715,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     try:
         if params.refine:
             h_plain, h_fine, _plain_cloth, fine_cloth = _cloth_pass(kept_pts, fine, mon.sub(0.42, 0.92),
-                                                                    smoothed=True, bounds=kb, lattice=rel)
+                                                                    smoothed=True, bounds=kb,
+                                                                    lattice=rel_fine)
             off = h_fine >= t
             off |= h_plain >= np.float32(params.vote_threshold)
             del h_plain, _plain_cloth
@@ -685,7 +724,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
             del off
         else:
             h_fine, _none, fine_cloth, _none = _cloth_pass(kept_pts, fine, mon.sub(0.42, 0.92), bounds=kb,
-                                                           lattice=rel)
+                                                           lattice=rel_fine)
             ground_kept = np.abs(h_fine) < t
     finally:
         pool.shutdown(wait=True)
@@ -746,7 +785,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
             kept[ign[in_bounds]] = True
             z_ign = z_ign[in_bounds]
             ign = ign[in_bounds]
-            height[ign] = z_ign - fine_cloth.height_at(xyz[ign, 0], xyz[ign, 1])
+            base_ign = hi_ign[in_bounds] if params.flatten_used else z_ign
+            height[ign] = base_ign - fine_cloth.height_at(xyz[ign, 0], xyz[ign, 1])
         else:
             height[:] = h_coarse
         height[counted] = h_fine

@@ -246,7 +246,7 @@ class OrchardJob(_Job):
                       grid=np.array([grid.xmin, grid.ymax, grid.cell, grid.width, grid.height]))
             return summary
         result = orchard_map(xyz, origin, self.params, ignore=ignore, crs=crs, consume=True,
-                             lattice=None if self.anchor is None else self.anchor[:2])
+                             lattice=self.anchor)
         del xyz
         # the core's cells and a ring of one cell around them, from the buffer: the
         # neighbourhood prior of a cell on the core's edge needs its neighbours' counts
