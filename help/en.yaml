@@ -74,7 +74,7 @@ classifyground: >-
   cloth hangs metres below. The edge planes are fitted to the cells next to each edge, so ground that
   rises or falls in waves up to the edge of a clipped plot is followed there (on a generated orchard
   with 10 m of rolling relief the terrain within 4 m of the edges lay 0.3-3.5 m too low while they
-  were fitted 24-72 m in). See docs/accuracy.md.</p><p>Reference: Pingel, T. J., Clarke, K. C. &amp;
+  were fitted 12-37 m in). See docs/accuracy.md.</p><p>Reference: Pingel, T. J., Clarke, K. C. &amp;
   McBride, W. A. (2013), An improved simple morphological filter for the terrain classification of
   airborne LIDAR data, ISPRS Journal of Photogrammetry and Remote Sensing 77, 21-30.</p>
 classifymultiscale: >-
@@ -300,8 +300,10 @@ orchardmap: >-
   subtracted before both cloth simulations and added back afterwards, so heights above the ground keep
   their meaning. A cloth dropped onto a 15-25 % slope hangs metres below the uphill part of the cloud and
   makes the ground there an obstacle; with the tilt removed, such slopes map as well as flat sites
-  (min(P, R) 0.66-0.78 before, 0.97-0.99 after). Tilts under 2 % are left alone, so nearly flat sites get
-  exactly the method's cloths. The log says when a tilt was removed.</dd><dt>Fine cloth over the heights
+  (min(P, R) 0.66-0.78 before, 0.97-0.99 after, measured with the fine cloth over the elevations; with
+  FLATTEN, below, the fine cloth meets a flat cloud anyway and the tilt's removal matters for the ground
+  under the band only). Tilts under 2 % are left alone, so nearly flat sites get exactly the method's
+  cloths. The log says when a tilt was removed.</dd><dt>Fine cloth over the heights
   above the band's ground (FLATTEN; with the refinement, advanced, default on)</dt><dd>The fine cloth
   is simulated over the kept points' heights above the ground under the height band instead of their
   elevations, so it meets a flat cloud whatever the terrain. Over the elevations, on rolling ground

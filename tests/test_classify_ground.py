@@ -85,11 +85,13 @@ def test_box_on_slope_and_low_outliers():
 
 
 def test_rolling_ground_is_followed_to_the_edges():
-    """Waves of 5.5 m relief across a 36 m square, rows of 1.2 m bushes: ground to the edge.
+    """Two waves (amplitudes 3 and 2.5 m; 10.6 m from the lowest to the highest ground) across
+    a 36 m square, rows of 1.2 m bushes: ground to the edge.
 
     Measured: ground points called ground 0.968 within 2 m of the edges and 1.0 farther in
     (|height| p99 0.69 / 0.22 / 0.08 m at 0-2 / 2-4 / 4+ m from the edge); with the edge
-    planes fitted 24-72 m in from the edge (before), 0.43 / 0.51 / 0.84 and up to 4.4 m off.
+    planes fitted 12-37 m in from the edge (before: cells 8-24 on this 25-cell grid), 0.43 /
+    0.49 / 0.84 at 0-2 / 2-4 / 4+ m and up to 4.4 m off.
     """
     rng = np.random.default_rng(4)
     n = 36 * 36 * 20

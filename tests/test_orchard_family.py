@@ -216,3 +216,12 @@ def test_fine_cloth_over_heights_on_rolling_ground():
             assert np.median(np.abs(res.height[g] - hag)) < 0.05
     print(f"\nrolling seed 2, 600/m^2: min(P, R) {score[True]:.4f} over heights, {score[False]:.4f} flat")
     assert score[True] >= 0.97 and score[False] <= 0.8          # measured 0.985 and 0.770
+    # points left out of the cloths (withheld, here every 20th) still get heights above the
+    # fine cloth over the heights: measured |error| median 0.018 m, p95 0.059 m for the ground among them
+    left = np.zeros(len(s), bool)
+    left[::20] = True
+    res = core.orchard_map(xyz, origin, core.OrchardMapParams(), ignore=left, keep_heights=True)
+    g = left & res.kept & np.isin(s.labels, (2, 3))
+    assert g.sum() > 1000
+    err = np.abs(res.height[g] - s.truth.height_above_ground(s.xyz[g]))
+    assert np.median(err) < 0.05 and np.percentile(err, 95) < 0.12

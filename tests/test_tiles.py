@@ -334,6 +334,9 @@ def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
     assert cells > 100_000 and share >= 0.9999
     counts, _n = raster_agreement(single.map.n.astype(float), single.map.grid, result.outputs["counts"])
     assert counts == 1.0                               # measured: every cell's n the same
+    k_same, _n = raster_agreement(single.map.k.astype(float), single.map.grid, result.outputs["counts"],
+                                  band=2)
+    assert k_same == 1.0                               # measured: every cell's k the same
     assert result.extra["cells"] == pytest.approx(int(np.count_nonzero(single.map.n)), rel=0.005)
 
 

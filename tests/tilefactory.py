@@ -32,15 +32,15 @@ def point_keys(xyz):
     return (k[:, 0] * 1_000_003 + k[:, 1]) * 1_000_033 + k[:, 2]
 
 
-def raster_agreement(single, single_grid, path, atol=0.0):
-    """Share of the mosaic's data cells equal (within ``atol``) to ``single`` on the same cells.
+def raster_agreement(single, single_grid, path, atol=0.0, band=1):
+    """Share of the mosaic's data cells (of ``band``) equal (within ``atol``) to ``single`` on the same cells.
 
     ``single`` is north-up on ``single_grid`` (a GridSpec); cells that are
     nodata in both count as equal, cells nodata in one only as different.
     """
     from grove.core.io import read_raster
 
-    values, gt, _wkt = read_raster(path)
+    values, gt, _wkt = read_raster(path, band)
     g = single_grid
     c0 = int(round((gt[0] - g.xmin) / g.cell))
     r0 = int(round((g.ymax - gt[3]) / g.cell))

@@ -687,9 +687,10 @@ def _harmonic(z, known, kern=None, mon=None):
 
 
 #: the cells an edge plane is fitted to: from this many cells in from the edge to before
-#: that many (1.5-7.5 m at the default 1.5 m cell; on grids under 3 cells deep, from 0).  Planes
-#: fitted farther in (16-47 cells before) and extrapolated to the edge missed curved ground
-#: by 0.3-3.5 m within 4 m of the edge of a 35 m scene with 10 m of rolling relief
+#: that many (cells 1-5: 1.5-9 m at the default 1.5 m cell; on grids under 3 cells deep, from
+#: 0).  Planes fitted farther in (cells 16-47 before, at most a third of the grid: cells 8-24,
+#: 12-37 m, on a 36 m plot) and extrapolated to the edge missed curved ground by 0.3-3.5 m
+#: within 4 m of the edge of a 35 m scene with 10 m of rolling relief
 _EDGE_FIT = (1, 6)
 
 

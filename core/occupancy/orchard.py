@@ -380,13 +380,17 @@ class OrchardMapParams:
         min(P, R)) and better on slopes.  The paper's chain (the graphical
         model) is ``refine=False, ground_method='csf'``.
     detrend : bool or None
-        Run both cloth simulations on the cloud with its mean tilt removed
-        (see :func:`ground_plane`); ``None`` (default) follows ``refine``.
-        The cloths then follow slopes of 20 % and more, where a cloth
-        dropped onto the tilted cloud hangs metres below its uphill part.  Heights above the cloths
-        keep their meaning (the plane is removed from points and cloths
-        alike); a tilt below 2 % is left alone (the cloths follow it), so
-        nearly flat sites give exactly the method's cloths.
+        Find the ground under the band (step 1) and, with ``flatten`` off,
+        run the fine cloth on the cloud with its mean tilt removed (see
+        :func:`ground_plane`); ``None`` (default) follows ``refine``.  The
+        cloths then follow slopes of 20 % and more, where a cloth dropped
+        onto the tilted cloud hangs metres below its uphill part (measured
+        before ``flatten``; over the heights the fine cloth meets a flat
+        cloud anyway: on a ``slope`` scene, seed 1, 17.6 %, 600 points/m^2,
+        min(P, R) is 0.9858 with the tilt removed and 0.9857 without).  Heights above the cloths keep their
+        meaning (the plane is removed from points and cloths alike); a tilt
+        below 2 % is left alone (the cloths follow it), so nearly flat
+        sites give exactly the method's cloths.
     neighbourhood : float or None
         Strength, in points, of the neighbourhood prior (0: off, the
         method's global prior for every cell).  With ``s > 0`` each cell's

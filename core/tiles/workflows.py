@@ -201,8 +201,9 @@ def _check_folder(folder: str) -> str:
 #: in every run's signature, per kind of run: a folder that older tiles' code began is refused as
 #: another run's, not completed with tiles of another method (2: the cloths on the estate's
 #: lattice, 2026-12-21; palms 3: their blob markers without a top become trees; palms 4: the
-#: closest tops of two trees)
-_METHOD = {"ground": 2, "orchard": 2, "palm": 4}
+#: closest tops of two trees; orchard 3 and palms 5: the adaptive ground's edge planes next to
+#: the edges, and the orchard's fine cloth over the heights)
+_METHOD = {"ground": 2, "orchard": 3, "palm": 5}
 
 
 def _prepare(kind, inputs, folder, tile_size, buffer, raster_cell, cloth_cell, quantum_cells,
