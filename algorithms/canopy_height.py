@@ -5,13 +5,11 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
-    QgsProcessingParameterRasterLayer,
     QgsProcessingParameterString,
 )
 
 from . import _compat
 from ._base import GroveAlgorithm
-from ._outputs import qgs_crs
 from ._params import DTM_METHODS, class_list, raster_output
 
 
@@ -24,7 +22,6 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
     EXCLUDE_CLASSES = "EXCLUDE_CLASSES"
     DSM_CLASSES = "DSM_CLASSES"
     DTM_METHOD = "DTM_METHOD"
-    TERRAIN = "TERRAIN"
     OUTPUT_CHM = "OUTPUT_CHM"
     OUTPUT_DTM = "OUTPUT_DTM"
     OUTPUT_DSM = "OUTPUT_DSM"
@@ -54,9 +51,6 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
             self.DTM_METHOD, self.tr("DTM method"),
             options=[self.tr("TIN (linear, Delaunay)"), self.tr("IDW (k nearest)")],
             defaultValue=0))
-        self.addParameter(QgsProcessingParameterRasterLayer(
-            self.TERRAIN, self.tr("Terrain model to measure from instead of the ground points"),
-            optional=True))
         self.addParameter(QgsProcessingParameterRasterDestination(
             self.OUTPUT_CHM, self.tr("Canopy height model (nDSM)")))
         self.addParameter(QgsProcessingParameterRasterDestination(
@@ -91,26 +85,12 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
         if self.OUTPUT_CHM not in outs:
             raise core.InputError(self.tr("Choose a file for the canopy height model."))
 
-        terrain_layer = self.parameterAsRasterLayer(parameters, self.TERRAIN, context)
         mon = self.monitor(feedback)
         self.step(feedback, self.tr("Reading {0}").format(inp))
         cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15))
         crs = cloud.crs
         units = self.units_of(crs, feedback)
-        terrain = None
-        if terrain_layer is not None:
-            cloud_crs = qgs_crs(crs)
-            if cloud_crs.isValid() and terrain_layer.crs().isValid() and terrain_layer.crs() != cloud_crs:
-                raise core.InputError(self.tr(
-                    "The terrain model is in {0}, the point cloud in {1}. Reproject the terrain model "
-                    "to the cloud's CRS first (Raster > Projections > Warp).").format(
-                    terrain_layer.crs().authid() or terrain_layer.crs().description(),
-                    cloud_crs.authid() or cloud_crs.description()))
-            values, gt, _wkt = io.read_raster(terrain_layer.source())
-            terrain = (values, gt)
-            feedback.pushInfo(self.tr("Heights above the terrain model {0} ({1} x {2} cells).").format(
-                terrain_layer.source(), values.shape[1], values.shape[0]))
-        model = trees.canopy_height_cloud(cloud, params, progress=mon.sub(0.15, 0.9), terrain=terrain)
+        model = trees.canopy_height_cloud(cloud, params, progress=mon.sub(0.15, 0.9))
         del cloud
         feedback.pushInfo(self.tr(
             "{0} x {1} cells at {2:g} m; {3} ground points; {4} empty DSM cells filled.").format(

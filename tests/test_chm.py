@@ -245,66 +245,6 @@ def test_algorithm_refuses_cloud_without_ground(tmp_path, run_alg):
     assert not os.path.exists(out)
 
 
-def _plane_raster(path, cell=1.0, size=30.0, epsg=32632):
-    """The test plane as a GeoTIFF covering the scene's south-west ``size`` m; returns the path."""
-    from grove.core.io.raster import GridSpec, write_height_raster
-    from osgeo import osr
-
-    n = int(size / cell)
-    grid = GridSpec(X0, Y0 + size, cell, n, n)
-    xs = X0 + (np.arange(n) + 0.5) * cell
-    ys = Y0 + size - (np.arange(n) + 0.5) * cell
-    srs = osr.SpatialReference()
-    srs.ImportFromEPSG(epsg)
-    return write_height_raster(str(path), plane(xs[None, :], ys[:, None]), grid, srs.ExportToWkt())
-
-
-def test_heights_above_a_given_terrain_model(tmp_path):
-    """Unclassified points over a terrain raster: heights above it; nodata where it ends."""
-    from grove.core.io import read_raster
-
-    xyz, cls = scene(n=30000)
-    cls[:] = 1                                         # no ground class at all
-    values, gt, _wkt = read_raster(_plane_raster(tmp_path / "dtm.tif"))
-    m = core.canopy_height_model(xyz - [X0, Y0, Z0], cls, core.CanopyHeightParams(resolution=0.5),
-                                 origin=(X0, Y0, Z0), terrain=(values, gt))
-    assert m.n_ground == 0
-    # the 9 m box (25, 12 +- 3 m) and the 6 m one: bilinear on a plane is exact
-    r, c = m.grid.cell_of(np.array([X0 + 25, X0 + 10]), np.array([Y0 + 12, Y0 + 10]))
-    assert m.chm[r, c] == pytest.approx([9.0, 6.0], abs=0.02)
-    r, c = m.grid.cell_of(np.array([X0 + 5.2]), np.array([Y0 + 20.2]))     # bare ground
-    assert m.chm[r, c] == pytest.approx([0.0], abs=0.02)
-    # the raster's last cell centre is 29.5 m: beyond it, no terrain and no canopy height
-    r, c = m.grid.cell_of(np.array([X0 + 35.0, X0 + 10.0]), np.array([Y0 + 10.0, Y0 + 35.0]))
-    assert np.isnan(m.chm[r, c]).all() and np.isnan(m.dtm[r, c]).all()
-    with pytest.raises(core.InputError, match="does not cover"):
-        core.canopy_height_model(xyz - [X0, Y0, Z0], cls, origin=(X0, Y0, Z0),
-                                 terrain=(values, (X0 + 1000.0,) + tuple(gt[1:])))
-    with pytest.raises(core.InputError, match="north up"):
-        core.canopy_height_model(xyz - [X0, Y0, Z0], cls, origin=(X0, Y0, Z0),
-                                 terrain=(values, (gt[0], gt[1], 0.1, gt[3], 0.0, gt[5])))
-
-
-def test_algorithm_measures_from_a_terrain_raster_and_refuses_another_crs(tmp_path, run_alg):
-    from grove.core.io import read_raster
-    from qgis.core import QgsProcessingException
-
-    xyz, cls = scene(n=20000)
-    cls[:] = 1
-    src = write_las(tmp_path / "in.laz", xyz, cls)
-    out = str(tmp_path / "chm.tif")
-    res = run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": out, "RESOLUTION": 0.5,
-                                         "TERRAIN": _plane_raster(tmp_path / "dtm.tif")})
-    assert res["GROUND_COUNT"] == 0 and res["MAX_HEIGHT"] == pytest.approx(9.0, abs=0.02)
-    chm, gt, _wkt = read_raster(out)
-    assert gt[1] == 0.5 and np.nanmin(chm) == pytest.approx(0.0, abs=0.02)
-    other = _plane_raster(tmp_path / "dtm33.tif", epsg=32633)
-    out2 = str(tmp_path / "chm2.tif")
-    with pytest.raises(QgsProcessingException, match="Reproject the terrain model"):
-        run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": out2, "TERRAIN": other})
-    assert not os.path.exists(out2)
-
-
 def test_algorithm_refuses_geographic_cloud(tmp_path, run_alg):
     from qgis.core import QgsProcessingException
 

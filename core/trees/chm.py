@@ -511,12 +511,8 @@ def _tin_values(tri, z, qx, qy, out, mon):
 def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
                         params: CanopyHeightParams = CanopyHeightParams(),
                         origin=(0.0, 0.0, 0.0), progress=None,
-                        is_cancelled=None, terrain=None) -> CanopyHeightModel:
+                        is_cancelled=None) -> CanopyHeightModel:
     """DTM, DSM and canopy height (nDSM) of a classified cloud.
-
-    With ``terrain`` the heights are measured from a terrain model the user
-    has (a survey DTM, lidR's ``normalize_height(las, dtm)``) instead of the
-    cloud's ground points, which it then does not need.
 
     Parameters
     ----------
@@ -529,12 +525,6 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
         Added to ``xyz`` to get map coordinates; the grid is snapped to
         multiples of the resolution in map coordinates.
     progress, is_cancelled : callable, optional
-    terrain : (ndarray of shape (H, W), sequence of 6 floats), optional
-        A terrain model in map coordinates and the cloud's height unit:
-        its values (NaN where it has none) and its GDAL geotransform
-        (north up).  It is interpolated bilinearly between its cell
-        centres at the centres of the model's cells; cells it does not
-        cover are nodata in the DTM and the canopy height model.
 
     Returns
     -------
@@ -543,9 +533,8 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     Raises
     ------
     InputError
-        No ground points (run ``grove:csfground`` first; not with
-        ``terrain``), no DSM points, bad parameters, a rotated ``terrain``,
-        or one that does not overlap the cloud.
+        No ground points (run ``grove:csfground`` first), no DSM points,
+        bad parameters.
     MemoryBudgetError
         When the grid would not fit the memory budget.
 
@@ -579,7 +568,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
             f"({', '.join(map(str, params.exclude_classes))}). Check EXCLUDE_CLASSES.")
     ground = keep & np.isin(cls, np.asarray(params.ground_classes, dtype=cls.dtype))
     n_ground = int(ground.sum())
-    if n_ground == 0 and terrain is None:
+    if n_ground == 0:
         present = ", ".join(str(c) for c in np.unique(cls[keep])[:12])
         raise InputError(
             "The cloud has no ground points (class "
@@ -619,17 +608,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.step(0.08)
 
     # -- DTM on the footprint ---------------------------------------------------------
-    if terrain is None:
-        dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
-    else:
-        dtm = terrain_on_grid(terrain[0], terrain[1], grid)
-        dtm[~footprint] = np.nan
-        if not np.isfinite(dtm).any():
-            raise InputError(
-                "The terrain model does not cover the point cloud (no cell of the cloud's "
-                "footprint lies inside it). Check that both are in the same CRS and area.")
-        footprint = footprint & np.isfinite(dtm)
-        mon.step(0.7)
+    dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
 
     # -- DSM ------------------------------------------------------------------------------
     sx = xyz[surface, 0] + ox
@@ -669,58 +648,6 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm,
                              footprint=footprint, n_ground=n_ground, n_surface=n_surface,
                              n_filled=n_filled)
-
-
-def terrain_on_grid(values: np.ndarray, geotransform, grid: GridSpec) -> np.ndarray:
-    """A terrain raster interpolated bilinearly at the centres of ``grid``'s cells.
-
-    Parameters
-    ----------
-    values : ndarray, shape (H, W)
-        Heights, NaN where the raster has none.
-    geotransform : sequence of 6 floats
-        GDAL's ``(x0, dx, 0, y0, 0, -dy)``, north up, in the units of ``grid``.
-    grid : GridSpec
-
-    Returns
-    -------
-    ndarray of float32, shape ``grid.shape``
-        NaN outside the raster's cell centres and where a neighbouring
-        value is NaN.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from grove.core.io.raster import GridSpec
-    >>> v = np.array([[0.0, 1.0], [2.0, 3.0]])          # 1 m cells, north-west at (0, 2)
-    >>> terrain_on_grid(v, (0.0, 1.0, 0.0, 2.0, 0.0, -1.0), GridSpec(0.5, 1.5, 1.0, 1, 1)).tolist()
-    [[1.5]]
-    """
-    gt = [float(v) for v in geotransform]
-    if gt[2] != 0.0 or gt[4] != 0.0 or gt[1] <= 0 or gt[5] >= 0:
-        raise InputError(
-            "The terrain model is rotated or not north up. Warp it to a north-up grid first "
-            "(Raster > Projections > Warp).")
-    values = np.asarray(values, dtype=np.float64)
-    h, w = values.shape
-    xs = grid.xmin + (np.arange(grid.width) + 0.5) * grid.cell
-    ys = grid.ymax - (np.arange(grid.height) + 0.5) * grid.cell
-    fx = (xs - gt[0]) / gt[1] - 0.5          # fractional column of the raster's cell centres
-    fy = (ys - gt[3]) / gt[5] - 0.5
-    inx = (fx >= 0) & (fx <= w - 1)
-    iny = (fy >= 0) & (fy <= h - 1)
-    c0 = np.clip(np.floor(fx).astype(np.int64), 0, max(w - 2, 0))
-    r0 = np.clip(np.floor(fy).astype(np.int64), 0, max(h - 2, 0))
-    c1 = np.minimum(c0 + 1, w - 1)
-    r1 = np.minimum(r0 + 1, h - 1)
-    tx = np.clip(fx - c0, 0.0, 1.0)[None, :]
-    ty = np.clip(fy - r0, 0.0, 1.0)[:, None]
-    R0, R1 = r0[:, None], r1[:, None]
-    top = values[R0, c0[None, :]] * (1 - tx) + values[R0, c1[None, :]] * tx
-    bottom = values[R1, c0[None, :]] * (1 - tx) + values[R1, c1[None, :]] * tx
-    out = top * (1 - ty) + bottom * ty
-    out[~(iny[:, None] & inx[None, :])] = np.nan
-    return out.astype(np.float32)
 
 
 def canopy_heights(dsm: np.ndarray, dtm: np.ndarray, footprint: np.ndarray) -> np.ndarray:
@@ -795,11 +722,8 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
 
 
 def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHeightParams(),
-                        progress=None, is_cancelled=None, terrain=None) -> CanopyHeightModel:
+                        progress=None, is_cancelled=None) -> CanopyHeightModel:
     """:func:`canopy_height_model` of a whole cloud, in the units of its CRS.
-
-    ``terrain`` (values, geotransform), as in :func:`canopy_height_model`,
-    is in the cloud's CRS and height unit.
 
     Withheld points are left out like the excluded classes.  The model is
     computed in metres (a cloud in feet is converted on the way in) and
@@ -817,10 +741,6 @@ def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHe
         cls[withheld] = 255                     # never ground, never surface
         params = replace(params, exclude_classes=tuple(params.exclude_classes) + (255,))
     xyz, origin = cloud.xyz_metres()
-    if terrain is not None and not units.metric:
-        values, gt = terrain
-        gt = [float(v) * units.horizontal for v in gt]
-        terrain = (np.asarray(values, dtype=np.float64) * units.vertical, gt)
     model = canopy_height_model(xyz, cls, params, origin=origin, progress=progress,
-                                is_cancelled=is_cancelled, terrain=terrain)
+                                is_cancelled=is_cancelled)
     return model.in_crs(units)
