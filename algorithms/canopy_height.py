@@ -5,11 +5,13 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProcessingParameterRasterDestination,
+    QgsProcessingParameterRasterLayer,
     QgsProcessingParameterString,
 )
 
 from . import _compat
 from ._base import GroveAlgorithm
+from ._outputs import qgs_crs
 from ._params import DTM_METHODS, class_list, raster_output
 
 
@@ -22,6 +24,7 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
     EXCLUDE_CLASSES = "EXCLUDE_CLASSES"
     DSM_CLASSES = "DSM_CLASSES"
     DTM_METHOD = "DTM_METHOD"
+    TERRAIN = "TERRAIN"
     OUTPUT_CHM = "OUTPUT_CHM"
     OUTPUT_DTM = "OUTPUT_DTM"
     OUTPUT_DSM = "OUTPUT_DSM"
@@ -51,6 +54,9 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
             self.DTM_METHOD, self.tr("DTM method"),
             options=[self.tr("TIN (linear, Delaunay)"), self.tr("IDW (k nearest)")],
             defaultValue=0))
+        self.addParameter(QgsProcessingParameterRasterLayer(
+            self.TERRAIN, self.tr("Terrain model to measure from instead of the ground points"),
+            optional=True))
         self.addParameter(QgsProcessingParameterRasterDestination(
             self.OUTPUT_CHM, self.tr("Canopy height model (nDSM)")))
         self.addParameter(QgsProcessingParameterRasterDestination(
@@ -62,6 +68,37 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
         self.addOutput(QgsProcessingOutputNumber(self.GROUND_COUNT, self.tr("Ground points")))
         self.addOutput(QgsProcessingOutputNumber(self.FILLED_CELLS, self.tr("Filled DSM cells")))
         self.addOutput(QgsProcessingOutputNumber(self.MAX_HEIGHT, self.tr("Highest canopy (m)")))
+
+    def _check_terrain_crs(self, cloud_crs, layer, cx, cy, context, feedback):
+        """Refuse a terrain model in another CRS: one whose coordinates of the cloud's centre differ.
+
+        The same CRS is often written two ways (a LAS file's WKT, a GeoTIFF's EPSG code), which
+        QGIS's equality tells apart, so the cloud's centre is transformed instead.
+        """
+        from qgis.core import QgsCoordinateTransform, QgsPointXY
+
+        from .. import core
+
+        tcrs = layer.crs()
+        if not cloud_crs.isValid() or not tcrs.isValid():
+            self.warn(feedback, self.tr(
+                "The point cloud or the terrain model has no CRS; the terrain model is used as it is, "
+                "in the cloud's coordinates."))
+            return
+        if tcrs == cloud_crs:
+            return
+        moved = None
+        try:
+            p = QgsCoordinateTransform(cloud_crs, tcrs, context.transformContext()).transform(
+                QgsPointXY(cx, cy))
+            moved = abs(p.x() - cx) + abs(p.y() - cy)
+        except Exception:  # noqa: BLE001 - a failed transform means another CRS
+            moved = None
+        if moved is None or moved > 0.01 or tcrs.mapUnits() != cloud_crs.mapUnits():
+            raise core.InputError(self.tr(
+                "The terrain model is in {0}, the point cloud in {1}. Reproject the terrain model "
+                "to the cloud's CRS first (Raster > Projections > Warp).").format(
+                tcrs.authid() or tcrs.description(), cloud_crs.authid() or cloud_crs.description()))
 
     def execute(self, parameters, context, feedback):
         import numpy as np
@@ -85,17 +122,37 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
         if self.OUTPUT_CHM not in outs:
             raise core.InputError(self.tr("Choose a file for the canopy height model."))
 
+        terrain_layer = self.parameterAsRasterLayer(parameters, self.TERRAIN, context)
         mon = self.monitor(feedback)
         self.step(feedback, self.tr("Reading {0}").format(inp))
         cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15))
         crs = cloud.crs
         units = self.units_of(crs, feedback)
-        model = trees.canopy_height_cloud(cloud, params, progress=mon.sub(0.15, 0.9))
+        terrain = None
+        if terrain_layer is not None:
+            header = io.header_of(inp)
+            (x0, y0), (x1, y1) = header.mins[:2], header.maxs[:2]
+            self._check_terrain_crs(qgs_crs(crs), terrain_layer, (x0 + x1) / 2, (y0 + y1) / 2,
+                                    context, feedback)
+            values, gt = io.read_raster_over(terrain_layer.source(), x0, y0, x1, y1)
+            if values.size == 0:
+                raise core.InputError(self.tr(
+                    "The terrain model {0} does not cover the point cloud. Check that both are in the "
+                    "same CRS and area.").format(terrain_layer.source()))
+            terrain = (values, gt)
+            feedback.pushInfo(self.tr("Heights above the terrain model {0} ({1} x {2} cells).").format(
+                terrain_layer.source(), values.shape[1], values.shape[0]))
+        model = trees.canopy_height_cloud(cloud, params, progress=mon.sub(0.15, 0.9), terrain=terrain)
         del cloud
         feedback.pushInfo(self.tr(
             "{0} x {1} cells at {2:g} m; {3} ground points; {4} empty DSM cells filled.").format(
             model.grid.width, model.grid.height, model.grid.cell * units.horizontal, model.n_ground,
             model.n_filled))
+        if terrain is not None and model.n_terrain_missing:
+            self.warn(feedback, self.tr(
+                "The terrain model does not cover {0} of the cloud's cells ({1:.1%}); they are nodata.").format(
+                model.n_terrain_missing, model.n_terrain_missing / max(model.n_terrain_missing
+                                                                         + int(model.footprint.sum()), 1)))
         mon.check()
         top = float(np.nanmax(model.chm)) * units.vertical if np.isfinite(model.chm).any() else 0.0
         results = {self.GROUND_COUNT: model.n_ground, self.FILLED_CELLS: model.n_filled,

@@ -12,8 +12,8 @@ canopyheight: >-
   and the canopy height above the terrain (nDSM, <i>DSM - DTM</i>), as in Kattenborn et al. (2014)
   for palm detection. The canopy height model is the input of <i>Detect trees by pouring</i>.</p><h3>Parameters</h3><dl><dt>Input
   point cloud</dt><dd>A classified .las/.laz file: ground must be in class 2 (or the classes of <i>Ground
-  classes</i>). A cloud without ground points is refused: classify it first with <i>Classify ground
-  (cloth simulation)</i>. The CRS must be projected (metres).</dd><dt>Resolution (m, default 0.25)</dt><dd>Cell
+  classes</i>), unless a terrain model is given (below). A cloud without ground points is refused:
+  classify it first with <i>Classify ground (cloth simulation)</i>. The CRS must be projected.</dd><dt>Resolution (m, default 0.25)</dt><dd>Cell
   size of all three rasters. The grid is snapped to multiples of it, so rasters of neighbouring tiles
   and other flights align cell for cell. 0.25 m suits UAV photogrammetry (100+ points/m²); use 0.5-1
   m for sparse airborne lidar.</dd><dt>Ground classes (default "2")</dt><dd>Comma-separated classes
@@ -24,7 +24,15 @@ canopyheight: >-
   method (default TIN)</dt><dd><i>TIN</i>: linear interpolation on the Delaunay triangulation of the
   ground points (exact at the points, no overshoot). <i>IDW</i>: inverse-distance weighting of the
   8 nearest ground points (power 2), smoother on noisy ground. Before either, ground points are averaged
-  per 0.5 m cell (or per cell when coarser).</dd></dl><h3>Method</h3><p><b>DSM</b>: the highest point
+  per 0.5 m cell (or per cell when coarser).</dd><dt>Terrain model to measure from instead of the
+  ground points (TERRAIN; optional raster)</dt><dd>A terrain raster you already have (a survey DTM,
+  the national elevation model, the DTM of an earlier flight), in the cloud's CRS and height unit,
+  north or south up: the canopy height is measured from it, interpolated bilinearly between its cell
+  centres at each cell's centre (up to the raster's edge; a nodata cell is left out of the weighting),
+  and the cloud needs no ground points (the DTM method and the ground classes are not used). Only the
+  window over the cloud is read, with the band's scale and offset; cells it does not cover are nodata,
+  and the log says how many. Band 1 is read; a raster in another CRS is refused (reproject it with
+  <i>Warp</i>); the same CRS written another way (an EPSG code and a WKT) is accepted.</dd></dl><h3>Method</h3><p><b>DSM</b>: the highest point
   per cell. <b>Gaps</b>: empty cells inside the data's footprint (sparse lidar between returns, photogrammetric
   holes over low-texture patches) are filled from their rim inwards by ring means (each empty cell
   takes the mean of its filled neighbours, repeatedly), which never overshoots the surrounding heights.

@@ -9,114 +9,144 @@
         <translation>Kronenhöhenmodell (DGM, DOM, nDOM)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="38"/>
+        <location filename="../algorithms/canopy_height.py" line="41"/>
         <source>Input point cloud (classified)</source>
         <translation>Eingabe-Punktwolke (klassifiziert)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="39"/>
+        <location filename="../algorithms/canopy_height.py" line="42"/>
         <source>Resolution (m)</source>
         <translation>Auflösung (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="42"/>
+        <location filename="../algorithms/canopy_height.py" line="45"/>
         <source>Ground classes</source>
         <translation>Bodenklassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="44"/>
+        <location filename="../algorithms/canopy_height.py" line="47"/>
         <source>Excluded classes</source>
         <translation>Ausgeschlossene Klassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="47"/>
+        <location filename="../algorithms/canopy_height.py" line="50"/>
         <source>DSM classes (empty: all non-excluded points)</source>
         <translation>DOM-Klassen (leer: alle nicht ausgeschlossenen Punkte)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="50"/>
+        <location filename="../algorithms/canopy_height.py" line="53"/>
         <source>DTM method</source>
         <translation>DGM-Verfahren</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="50"/>
+        <location filename="../algorithms/canopy_height.py" line="53"/>
         <source>TIN (linear, Delaunay)</source>
         <translation>TIN (linear, Delaunay)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="50"/>
+        <location filename="../algorithms/canopy_height.py" line="53"/>
         <source>IDW (k nearest)</source>
         <translation>IDW (k nächste Nachbarn)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="54"/>
+        <location filename="../algorithms/canopy_height.py" line="60"/>
         <source>Canopy height model (nDSM)</source>
         <translation>Kronenhöhenmodell (nDOM)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="104"/>
+        <location filename="../algorithms/canopy_height.py" line="161"/>
         <source>Terrain model (DTM)</source>
         <translation>Geländemodell (DGM)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="104"/>
+        <location filename="../algorithms/canopy_height.py" line="161"/>
         <source>Surface model (DSM)</source>
         <translation>Oberflächenmodell (DOM)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="62"/>
+        <location filename="../algorithms/canopy_height.py" line="68"/>
         <source>Ground points</source>
         <translation>Bodenpunkte</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="63"/>
+        <location filename="../algorithms/canopy_height.py" line="69"/>
         <source>Filled DSM cells</source>
         <translation>Gefüllte DOM-Zellen</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="64"/>
+        <location filename="../algorithms/canopy_height.py" line="70"/>
         <source>Highest canopy (m)</source>
         <translation>Höchste Krone (m)</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="86"/>
+        <location filename="../algorithms/canopy_height.py" line="123"/>
         <source>Choose a file for the canopy height model.</source>
         <translation>Wählen Sie eine Datei für das Kronenhöhenmodell.</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="89"/>
+        <location filename="../algorithms/canopy_height.py" line="127"/>
         <source>Reading {0}</source>
         <translation>Lese {0}</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="95"/>
+        <location filename="../algorithms/canopy_height.py" line="147"/>
         <source>{0} x {1} cells at {2:g} m; {3} ground points; {4} empty DSM cells filled.</source>
         <translation>{0} x {1} Zellen zu {2:g} m; {3} Bodenpunkte; {4} leere DOM-Zellen gefüllt.</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="104"/>
+        <location filename="../algorithms/canopy_height.py" line="161"/>
         <source>Canopy height</source>
         <translation>Kronenhöhe</translation>
     </message>
     <message>
-        <location filename="../.build/i18n/strings.py" line="5"/>
-        <source>&lt;p&gt;Builds three aligned rasters from a classified point cloud: the terrain (DTM), the surface (DSM) and the canopy height above the terrain (nDSM, &lt;i&gt;DSM - DTM&lt;/i&gt;), as in Kattenborn et al. (2014) for palm detection. The canopy height model is the input of &lt;i&gt;Detect trees by pouring&lt;/i&gt;.&lt;/p&gt;&lt;h3&gt;Parameters&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Input point cloud&lt;/dt&gt;&lt;dd&gt;A classified .las/.laz file: ground must be in class 2 (or the classes of &lt;i&gt;Ground classes&lt;/i&gt;). A cloud without ground points is refused: classify it first with &lt;i&gt;Classify ground (cloth simulation)&lt;/i&gt;. The CRS must be projected (metres).&lt;/dd&gt;&lt;dt&gt;Resolution (m, default 0.25)&lt;/dt&gt;&lt;dd&gt;Cell size of all three rasters. The grid is snapped to multiples of it, so rasters of neighbouring tiles and other flights align cell for cell. 0.25 m suits UAV photogrammetry (100+ points/m²); use 0.5-1 m for sparse airborne lidar.&lt;/dd&gt;&lt;dt&gt;Ground classes (default &quot;2&quot;)&lt;/dt&gt;&lt;dd&gt;Comma-separated classes that are ground.&lt;/dd&gt;&lt;dt&gt;Excluded classes (default &quot;7,18&quot;)&lt;/dt&gt;&lt;dd&gt;Classes ignored everywhere (low and high noise). Withheld points are ignored too.&lt;/dd&gt;&lt;dt&gt;DSM classes (optional)&lt;/dt&gt;&lt;dd&gt;Only these classes build the surface, for example &quot;5&quot; (palms after a classification) so that undergrowth and other vegetation do not appear in the canopy height. Empty: every non-excluded point.&lt;/dd&gt;&lt;dt&gt;DTM method (default TIN)&lt;/dt&gt;&lt;dd&gt;&lt;i&gt;TIN&lt;/i&gt;: linear interpolation on the Delaunay triangulation of the ground points (exact at the points, no overshoot). &lt;i&gt;IDW&lt;/i&gt;: inverse-distance weighting of the 8 nearest ground points (power 2), smoother on noisy ground. Before either, ground points are averaged per 0.5 m cell (or per cell when coarser).&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Method&lt;/h3&gt;&lt;p&gt;&lt;b&gt;DSM&lt;/b&gt;: the highest point per cell. &lt;b&gt;Gaps&lt;/b&gt;: empty cells inside the data's footprint (sparse lidar between returns, photogrammetric holes over low-texture patches) are filled from their rim inwards by ring means (each empty cell takes the mean of its filled neighbours, repeatedly), which never overshoots the surrounding heights. The footprint is the area covered by points, closed over gaps up to 2 m and with enclosed holes filled; outside it all rasters are nodata. With DSM classes, cells holding only other points are bare (canopy height 0). &lt;b&gt;Edges&lt;/b&gt;: outside the convex hull of the ground points the TIN is extended by IDW of the nearest ground points, a weighted mean of real ground heights, so the DTM never takes wild values at the edges. &lt;b&gt;nDSM&lt;/b&gt;: DSM - DTM with negative values clamped to 0.&lt;/p&gt;&lt;h3&gt;Outputs&lt;/h3&gt;&lt;p&gt;Float32 GeoTIFFs (nodata -9999) in the cloud's CRS: the canopy height model (styled with a height ramp), optionally the terrain model (DTM) and the surface model (DSM), in absolute heights; the number of ground points (GROUND_COUNT), of filled DSM cells (FILLED_CELLS) and the highest canopy (MAX_HEIGHT, m).&lt;/p&gt;&lt;p&gt;Reference: Kattenborn, T., Sperlich, M., Bataua, K. &amp; Koch, B. (2014), Automatic single palm tree detection in plantations using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Erzeugt aus einer klassifizierten Punktwolke drei deckungsgleiche Raster: das Gelände (DGM), die Oberfläche (DOM) und die Kronenhöhe über dem Gelände (nDOM, &lt;i&gt;DOM - DGM&lt;/i&gt;), wie bei Kattenborn et al. (2014) für die Palmenerkennung. Das Kronenhöhenmodell ist die Eingabe von &lt;i&gt;Bäume per Pouring erkennen&lt;/i&gt;.&lt;/p&gt;&lt;h3&gt;Parameter&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Eingabe-Punktwolke&lt;/dt&gt;&lt;dd&gt;Eine klassifizierte .las/.laz-Datei: Der Boden muss in Klasse 2 liegen (oder in den Klassen von &lt;i&gt;Bodenklassen&lt;/i&gt;). Eine Punktwolke ohne Bodenpunkte wird abgelehnt: Klassifizieren Sie sie zuerst mit &lt;i&gt;Boden klassifizieren (Tuchsimulation)&lt;/i&gt;. Das KBS muss projiziert sein (Meter).&lt;/dd&gt;&lt;dt&gt;Auflösung (m, Standard 0.25)&lt;/dt&gt;&lt;dd&gt;Zellengröße aller drei Raster. Das Raster wird auf Vielfache davon ausgerichtet, sodass Raster benachbarter Kacheln und anderer Befliegungen Zelle für Zelle übereinstimmen. 0.25 m eignet sich für UAV-Photogrammetrie (100+ Punkte/m²); verwenden Sie 0.5-1 m für dünnes luftgestütztes Lidar.&lt;/dd&gt;&lt;dt&gt;Bodenklassen (Standard &quot;2&quot;)&lt;/dt&gt;&lt;dd&gt;Kommagetrennte Klassen, die Boden sind.&lt;/dd&gt;&lt;dt&gt;Ausgeschlossene Klassen (Standard &quot;7,18&quot;)&lt;/dt&gt;&lt;dd&gt;Klassen, die überall ignoriert werden (niedriges und hohes Rauschen). Zurückgehaltene Punkte (withheld) werden ebenfalls ignoriert.&lt;/dd&gt;&lt;dt&gt;DOM-Klassen (optional)&lt;/dt&gt;&lt;dd&gt;Nur diese Klassen bilden die Oberfläche, zum Beispiel &quot;5&quot; (Palmen nach einer Klassifizierung), damit Unterwuchs und andere Vegetation nicht in der Kronenhöhe erscheinen. Leer: jeder nicht ausgeschlossene Punkt.&lt;/dd&gt;&lt;dt&gt;DGM-Verfahren (Standard TIN)&lt;/dt&gt;&lt;dd&gt;&lt;i&gt;TIN&lt;/i&gt;: lineare Interpolation auf der Delaunay-Triangulation der Bodenpunkte (exakt an den Punkten, kein Überschwingen). &lt;i&gt;IDW&lt;/i&gt;: inverse Distanzgewichtung der 8 nächsten Bodenpunkte (Potenz 2), glatter bei verrauschtem Boden. Vor beiden Verfahren werden die Bodenpunkte je Zelle von 0.5 m gemittelt (oder je Rasterzelle, wenn diese gröber ist).&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Verfahren&lt;/h3&gt;&lt;p&gt;&lt;b&gt;DOM&lt;/b&gt;: der höchste Punkt je Zelle. &lt;b&gt;Lücken&lt;/b&gt;: Leere Zellen innerhalb der Datenabdeckung (dünnes Lidar zwischen den Echos, photogrammetrische Löcher über texturarmen Flächen) werden vom Rand nach innen durch Ringmittel gefüllt (jede leere Zelle erhält wiederholt den Mittelwert ihrer gefüllten Nachbarn), was nie über die umgebenden Höhen hinausschießt. Die Abdeckung ist die von Punkten bedeckte Fläche, über Lücken bis 2 m geschlossen und mit gefüllten eingeschlossenen Löchern; außerhalb davon sind alle Raster NoData. Mit DOM-Klassen sind Zellen, die nur andere Punkte enthalten, kahl (Kronenhöhe 0). &lt;b&gt;Ränder&lt;/b&gt;: Außerhalb der konvexen Hülle der Bodenpunkte wird das TIN durch IDW der nächsten Bodenpunkte erweitert, ein gewichtetes Mittel echter Bodenhöhen, sodass das DGM an den Rändern nie wilde Werte annimmt. &lt;b&gt;nDOM&lt;/b&gt;: DOM - DGM, wobei negative Werte auf 0 gesetzt werden.&lt;/p&gt;&lt;h3&gt;Ausgaben&lt;/h3&gt;&lt;p&gt;Float32-GeoTIFFs (NoData -9999) im KBS der Punktwolke: das Kronenhöhenmodell (mit einer Höhenfarbskala dargestellt), optional das Geländemodell (DGM) und das Oberflächenmodell (DOM) in absoluten Höhen; die Anzahl der Bodenpunkte (GROUND_COUNT) und der gefüllten DOM-Zellen (FILLED_CELLS) sowie die höchste Krone (MAX_HEIGHT, m).&lt;/p&gt;&lt;p&gt;Literatur: Kattenborn, T., Sperlich, M., Bataua, K. &amp; Koch, B. (2014), Automatic single palm tree detection in plantations using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../algorithms/canopy_height.py" line="73"/>
+        <location filename="../algorithms/canopy_height.py" line="110"/>
         <source>ground classes</source>
         <translation>Bodenklassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="73"/>
+        <location filename="../algorithms/canopy_height.py" line="110"/>
         <source>excluded classes</source>
         <translation>ausgeschlossene Klassen</translation>
     </message>
     <message>
-        <location filename="../algorithms/canopy_height.py" line="73"/>
+        <location filename="../algorithms/canopy_height.py" line="110"/>
         <source>DSM classes</source>
         <translation>DOM-Klassen</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="98"/>
+        <source>The terrain model is in {0}, the point cloud in {1}. Reproject the terrain model to the cloud&apos;s CRS first (Raster &gt; Projections &gt; Warp).</source>
+        <translation>Das Geländemodell liegt in {0}, die Punktwolke in {1}. Projizieren Sie das Geländemodell zuerst in das KBS der Punktwolke um (Raster &gt; Projektionen &gt; Transformieren (Warp)).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="143"/>
+        <source>Heights above the terrain model {0} ({1} x {2} cells).</source>
+        <translation>Höhen über dem Geländemodell {0} ({1} x {2} Zellen).</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="57"/>
+        <source>Terrain model to measure from instead of the ground points</source>
+        <translation>Geländemodell, von dem statt von den Bodenpunkten gemessen wird</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="84"/>
+        <source>The point cloud or the terrain model has no CRS; the terrain model is used as it is, in the cloud&apos;s coordinates.</source>
+        <translation>Die Punktwolke oder das Geländemodell hat kein KBS; das Geländemodell wird so verwendet, wie es ist, in den Koordinaten der Punktwolke.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="139"/>
+        <source>The terrain model {0} does not cover the point cloud. Check that both are in the same CRS and area.</source>
+        <translation>Das Geländemodell {0} deckt die Punktwolke nicht ab. Prüfen Sie, ob beide im selben KBS und Gebiet liegen.</translation>
+    </message>
+    <message>
+        <location filename="../algorithms/canopy_height.py" line="152"/>
+        <source>The terrain model does not cover {0} of the cloud&apos;s cells ({1:.1%}); they are nodata.</source>
+        <translation>Das Geländemodell deckt {0} Zellen der Punktwolke nicht ab ({1:.1%}); sie sind NoData.</translation>
+    </message>
+    <message>
+        <location filename="../.build/i18n/strings.py" line="5"/>
+        <source>&lt;p&gt;Builds three aligned rasters from a classified point cloud: the terrain (DTM), the surface (DSM) and the canopy height above the terrain (nDSM, &lt;i&gt;DSM - DTM&lt;/i&gt;), as in Kattenborn et al. (2014) for palm detection. The canopy height model is the input of &lt;i&gt;Detect trees by pouring&lt;/i&gt;.&lt;/p&gt;&lt;h3&gt;Parameters&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Input point cloud&lt;/dt&gt;&lt;dd&gt;A classified .las/.laz file: ground must be in class 2 (or the classes of &lt;i&gt;Ground classes&lt;/i&gt;), unless a terrain model is given (below). A cloud without ground points is refused: classify it first with &lt;i&gt;Classify ground (cloth simulation)&lt;/i&gt;. The CRS must be projected.&lt;/dd&gt;&lt;dt&gt;Resolution (m, default 0.25)&lt;/dt&gt;&lt;dd&gt;Cell size of all three rasters. The grid is snapped to multiples of it, so rasters of neighbouring tiles and other flights align cell for cell. 0.25 m suits UAV photogrammetry (100+ points/m²); use 0.5-1 m for sparse airborne lidar.&lt;/dd&gt;&lt;dt&gt;Ground classes (default &quot;2&quot;)&lt;/dt&gt;&lt;dd&gt;Comma-separated classes that are ground.&lt;/dd&gt;&lt;dt&gt;Excluded classes (default &quot;7,18&quot;)&lt;/dt&gt;&lt;dd&gt;Classes ignored everywhere (low and high noise). Withheld points are ignored too.&lt;/dd&gt;&lt;dt&gt;DSM classes (optional)&lt;/dt&gt;&lt;dd&gt;Only these classes build the surface, for example &quot;5&quot; (palms after a classification) so that undergrowth and other vegetation do not appear in the canopy height. Empty: every non-excluded point.&lt;/dd&gt;&lt;dt&gt;DTM method (default TIN)&lt;/dt&gt;&lt;dd&gt;&lt;i&gt;TIN&lt;/i&gt;: linear interpolation on the Delaunay triangulation of the ground points (exact at the points, no overshoot). &lt;i&gt;IDW&lt;/i&gt;: inverse-distance weighting of the 8 nearest ground points (power 2), smoother on noisy ground. Before either, ground points are averaged per 0.5 m cell (or per cell when coarser).&lt;/dd&gt;&lt;dt&gt;Terrain model to measure from instead of the ground points (TERRAIN; optional raster)&lt;/dt&gt;&lt;dd&gt;A terrain raster you already have (a survey DTM, the national elevation model, the DTM of an earlier flight), in the cloud's CRS and height unit, north or south up: the canopy height is measured from it, interpolated bilinearly between its cell centres at each cell's centre (up to the raster's edge; a nodata cell is left out of the weighting), and the cloud needs no ground points (the DTM method and the ground classes are not used). Only the window over the cloud is read, with the band's scale and offset; cells it does not cover are nodata, and the log says how many. Band 1 is read; a raster in another CRS is refused (reproject it with &lt;i&gt;Warp&lt;/i&gt;); the same CRS written another way (an EPSG code and a WKT) is accepted.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Method&lt;/h3&gt;&lt;p&gt;&lt;b&gt;DSM&lt;/b&gt;: the highest point per cell. &lt;b&gt;Gaps&lt;/b&gt;: empty cells inside the data's footprint (sparse lidar between returns, photogrammetric holes over low-texture patches) are filled from their rim inwards by ring means (each empty cell takes the mean of its filled neighbours, repeatedly), which never overshoots the surrounding heights. The footprint is the area covered by points, closed over gaps up to 2 m and with enclosed holes filled; outside it all rasters are nodata. With DSM classes, cells holding only other points are bare (canopy height 0). &lt;b&gt;Edges&lt;/b&gt;: outside the convex hull of the ground points the TIN is extended by IDW of the nearest ground points, a weighted mean of real ground heights, so the DTM never takes wild values at the edges. &lt;b&gt;nDSM&lt;/b&gt;: DSM - DTM with negative values clamped to 0.&lt;/p&gt;&lt;h3&gt;Outputs&lt;/h3&gt;&lt;p&gt;Float32 GeoTIFFs (nodata -9999) in the cloud's CRS: the canopy height model (styled with a height ramp), optionally the terrain model (DTM) and the surface model (DSM), in absolute heights; the number of ground points (GROUND_COUNT), of filled DSM cells (FILLED_CELLS) and the highest canopy (MAX_HEIGHT, m).&lt;/p&gt;&lt;p&gt;Reference: Kattenborn, T., Sperlich, M., Bataua, K. &amp; Koch, B. (2014), Automatic single palm tree detection in plantations using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Erzeugt aus einer klassifizierten Punktwolke drei deckungsgleiche Raster: das Gelände (DGM), die Oberfläche (DOM) und die Kronenhöhe über dem Gelände (nDOM, &lt;i&gt;DOM - DGM&lt;/i&gt;), wie bei Kattenborn et al. (2014) für die Palmenerkennung. Das Kronenhöhenmodell ist die Eingabe von &lt;i&gt;Bäume per Pouring erkennen&lt;/i&gt;.&lt;/p&gt;&lt;h3&gt;Parameter&lt;/h3&gt;&lt;dl&gt;&lt;dt&gt;Eingabe-Punktwolke&lt;/dt&gt;&lt;dd&gt;Eine klassifizierte .las/.laz-Datei: Der Boden muss in Klasse 2 liegen (oder in den Klassen von &lt;i&gt;Bodenklassen&lt;/i&gt;), es sei denn, ein Geländemodell ist angegeben (unten). Eine Punktwolke ohne Bodenpunkte wird abgelehnt: Klassifizieren Sie sie zuerst mit &lt;i&gt;Boden klassifizieren (Tuchsimulation)&lt;/i&gt;. Das KBS muss projiziert sein.&lt;/dd&gt;&lt;dt&gt;Auflösung (m, Standard 0.25)&lt;/dt&gt;&lt;dd&gt;Zellengröße aller drei Raster. Das Raster wird auf Vielfache davon ausgerichtet, sodass Raster benachbarter Kacheln und anderer Befliegungen Zelle für Zelle übereinstimmen. 0.25 m eignet sich für UAV-Photogrammetrie (100+ Punkte/m²); verwenden Sie 0.5-1 m für dünnes luftgestütztes Lidar.&lt;/dd&gt;&lt;dt&gt;Bodenklassen (Standard &quot;2&quot;)&lt;/dt&gt;&lt;dd&gt;Kommagetrennte Klassen, die Boden sind.&lt;/dd&gt;&lt;dt&gt;Ausgeschlossene Klassen (Standard &quot;7,18&quot;)&lt;/dt&gt;&lt;dd&gt;Klassen, die überall ignoriert werden (niedriges und hohes Rauschen). Zurückgehaltene Punkte (withheld) werden ebenfalls ignoriert.&lt;/dd&gt;&lt;dt&gt;DOM-Klassen (optional)&lt;/dt&gt;&lt;dd&gt;Nur diese Klassen bilden die Oberfläche, zum Beispiel &quot;5&quot; (Palmen nach einer Klassifizierung), damit Unterwuchs und andere Vegetation nicht in der Kronenhöhe erscheinen. Leer: jeder nicht ausgeschlossene Punkt.&lt;/dd&gt;&lt;dt&gt;DGM-Verfahren (Standard TIN)&lt;/dt&gt;&lt;dd&gt;&lt;i&gt;TIN&lt;/i&gt;: lineare Interpolation auf der Delaunay-Triangulation der Bodenpunkte (exakt an den Punkten, kein Überschwingen). &lt;i&gt;IDW&lt;/i&gt;: inverse Distanzgewichtung der 8 nächsten Bodenpunkte (Potenz 2), glatter bei verrauschtem Boden. Vor beiden Verfahren werden die Bodenpunkte je Zelle von 0.5 m gemittelt (oder je Rasterzelle, wenn diese gröber ist).&lt;/dd&gt;&lt;dt&gt;Geländemodell, von dem statt von den Bodenpunkten gemessen wird (TERRAIN; optionales Raster)&lt;/dt&gt;&lt;dd&gt;Ein Geländeraster, das Sie bereits haben (ein vermessenes DGM, das amtliche Höhenmodell, das DGM einer früheren Befliegung), im KBS und in der Höheneinheit der Punktwolke, nord- oder südorientiert: Die Kronenhöhe wird von ihm aus gemessen, bilinear zwischen seinen Zellmittelpunkten am Mittelpunkt jeder Zelle interpoliert (bis an den Rand des Rasters; eine NoData-Zelle bleibt bei der Gewichtung außen vor), und die Punktwolke braucht keine Bodenpunkte (DGM-Verfahren und Bodenklassen werden dann nicht verwendet). Nur das Fenster über der Punktwolke wird gelesen, mit Skalierung und Versatz des Kanals; Zellen, die es nicht abdeckt, sind NoData, und das Protokoll nennt ihre Anzahl. Kanal 1 wird gelesen; ein Raster in einem anderen KBS wird abgelehnt (projizieren Sie es mit &lt;i&gt;Warp&lt;/i&gt; um); dasselbe KBS in anderer Schreibweise (ein EPSG-Code und ein WKT) wird angenommen.&lt;/dd&gt;&lt;/dl&gt;&lt;h3&gt;Verfahren&lt;/h3&gt;&lt;p&gt;&lt;b&gt;DOM&lt;/b&gt;: der höchste Punkt je Zelle. &lt;b&gt;Lücken&lt;/b&gt;: Leere Zellen innerhalb der Datenabdeckung (dünnes Lidar zwischen den Echos, photogrammetrische Löcher über texturarmen Flächen) werden vom Rand nach innen durch Ringmittel gefüllt (jede leere Zelle erhält wiederholt den Mittelwert ihrer gefüllten Nachbarn), was nie über die umgebenden Höhen hinausschießt. Die Abdeckung ist die von Punkten bedeckte Fläche, über Lücken bis 2 m geschlossen und mit gefüllten eingeschlossenen Löchern; außerhalb davon sind alle Raster NoData. Mit DOM-Klassen sind Zellen, die nur andere Punkte enthalten, kahl (Kronenhöhe 0). &lt;b&gt;Ränder&lt;/b&gt;: Außerhalb der konvexen Hülle der Bodenpunkte wird das TIN durch IDW der nächsten Bodenpunkte erweitert, ein gewichtetes Mittel echter Bodenhöhen, sodass das DGM an den Rändern nie wilde Werte annimmt. &lt;b&gt;nDOM&lt;/b&gt;: DOM - DGM, wobei negative Werte auf 0 gesetzt werden.&lt;/p&gt;&lt;h3&gt;Ausgaben&lt;/h3&gt;&lt;p&gt;Float32-GeoTIFFs (NoData -9999) im KBS der Punktwolke: das Kronenhöhenmodell (mit einer Höhenfarbskala dargestellt), optional das Geländemodell (DGM) und das Oberflächenmodell (DOM) in absoluten Höhen; die Anzahl der Bodenpunkte (GROUND_COUNT) und der gefüllten DOM-Zellen (FILLED_CELLS) sowie die höchste Krone (MAX_HEIGHT, m).&lt;/p&gt;&lt;p&gt;Literatur: Kattenborn, T., Sperlich, M., Bataua, K. &amp; Koch, B. (2014), Automatic single palm tree detection in plantations using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

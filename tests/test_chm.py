@@ -245,6 +245,132 @@ def test_algorithm_refuses_cloud_without_ground(tmp_path, run_alg):
     assert not os.path.exists(out)
 
 
+def _plane_raster(path, cell=1.0, size=30.0, epsg=32632):
+    """The test plane as a GeoTIFF covering the scene's south-west ``size`` m; returns the path."""
+    from grove.core.io.raster import GridSpec, write_height_raster
+    from osgeo import osr
+
+    n = int(size / cell)
+    grid = GridSpec(X0, Y0 + size, cell, n, n)
+    xs = X0 + (np.arange(n) + 0.5) * cell
+    ys = Y0 + size - (np.arange(n) + 0.5) * cell
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(epsg)
+    return write_height_raster(str(path), plane(xs[None, :], ys[:, None]), grid, srs.ExportToWkt())
+
+
+def test_heights_above_a_given_terrain_model(tmp_path):
+    """Unclassified points over a terrain raster: heights above it; nodata where it ends."""
+    from grove.core.io import read_raster
+
+    xyz, cls = scene(n=30000)
+    cls[:] = 1                                         # no ground class at all
+    values, gt, _wkt = read_raster(_plane_raster(tmp_path / "dtm.tif"))
+    m = core.canopy_height_model(xyz - [X0, Y0, Z0], cls, core.CanopyHeightParams(resolution=0.5),
+                                 origin=(X0, Y0, Z0), terrain=(values, gt))
+    assert m.n_ground == 0
+    # the 9 m box (25, 12 +- 3 m) and the 6 m one: bilinear on a plane is exact
+    r, c = m.grid.cell_of(np.array([X0 + 25, X0 + 10]), np.array([Y0 + 12, Y0 + 10]))
+    assert m.chm[r, c] == pytest.approx([9.0, 6.0], abs=0.02)
+    r, c = m.grid.cell_of(np.array([X0 + 5.2]), np.array([Y0 + 20.2]))     # bare ground
+    assert m.chm[r, c] == pytest.approx([0.0], abs=0.02)
+    # the raster's last cell centre is 29.5 m: beyond it, no terrain and no canopy height
+    r, c = m.grid.cell_of(np.array([X0 + 35.0, X0 + 10.0]), np.array([Y0 + 10.0, Y0 + 35.0]))
+    assert np.isnan(m.chm[r, c]).all() and np.isnan(m.dtm[r, c]).all()
+    with pytest.raises(core.InputError, match="does not cover"):
+        core.canopy_height_model(xyz - [X0, Y0, Z0], cls, origin=(X0, Y0, Z0),
+                                 terrain=(values, (X0 + 1000.0,) + tuple(gt[1:])))
+    with pytest.raises(core.InputError, match="north up"):
+        core.canopy_height_model(xyz - [X0, Y0, Z0], cls, origin=(X0, Y0, Z0),
+                                 terrain=(values, (gt[0], gt[1], 0.1, gt[3], 0.0, gt[5])))
+
+
+def test_algorithm_measures_from_a_terrain_raster_and_refuses_another_crs(tmp_path, run_alg):
+    from grove.core.io import read_raster
+    from qgis.core import QgsProcessingException
+
+    xyz, cls = scene(n=20000)
+    cls[:] = 1
+    src = write_las(tmp_path / "in.laz", xyz, cls)
+    out = str(tmp_path / "chm.tif")
+    res = run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": out, "RESOLUTION": 0.5,
+                                         "TERRAIN": _plane_raster(tmp_path / "dtm.tif")})
+    assert res["GROUND_COUNT"] == 0 and res["MAX_HEIGHT"] == pytest.approx(9.0, abs=0.02)
+    chm, gt, _wkt = read_raster(out)
+    assert gt[1] == 0.5 and np.nanmin(chm) == pytest.approx(0.0, abs=0.02)
+    other = _plane_raster(tmp_path / "dtm33.tif", epsg=32633)
+    out2 = str(tmp_path / "chm2.tif")
+    with pytest.raises(QgsProcessingException, match="Reproject the terrain model"):
+        run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": out2, "TERRAIN": other})
+    assert not os.path.exists(out2)
+
+
+def test_terrain_keeps_its_edge_cells_and_its_holes_do_not_grow():
+    from grove.core.io.raster import GridSpec
+    from grove.core.trees.chm import terrain_on_grid
+
+    v = np.arange(100, dtype=float).reshape(10, 10)             # 1 m cells, north-west at (0, 10)
+    gt = (0.0, 1.0, 0.0, 10.0, 0.0, -1.0)
+    same = terrain_on_grid(v, gt, GridSpec(0.0, 10.0, 1.0, 10, 10))
+    assert np.array_equal(same, v.astype(np.float32))           # identical grids: every cell back
+    fine = terrain_on_grid(v, gt, GridSpec(0.0, 10.0, 0.5, 20, 20))
+    assert np.isfinite(fine).all()                              # the outer half cell is kept
+    assert fine[0, 0] == 0.0 and fine[-1, -1] == 99.0
+    hole = v.copy()
+    hole[4, 4] = np.nan
+    out = terrain_on_grid(hole, gt, GridSpec(0.0, 10.0, 1.0, 10, 10))
+    assert np.isnan(out).sum() == 1                             # the hole, not its neighbours
+    big = terrain_on_grid(v, (5e5, 0.1, 0.0, 5.4e6, 0.0, -0.1), GridSpec(5e5, 5.4e6, 0.1, 10, 10))
+    assert np.isfinite(big).all()                               # UTM coordinates, 0.1 m cells
+    line = terrain_on_grid(v[:1], gt, GridSpec(0.0, 10.0, 0.5, 20, 2))
+    assert np.isfinite(line).all()                              # a one-row raster covers its row
+
+
+def test_terrain_raster_is_read_with_its_scale_and_only_over_the_cloud(tmp_path):
+    from grove.core.io import read_raster_over
+    from osgeo import gdal
+
+    path = str(tmp_path / "int16.tif")
+    ds = gdal.GetDriverByName("GTiff").Create(path, 50, 40, 1, gdal.GDT_Int16)
+    ds.SetGeoTransform((1000.0, 2.0, 0.0, 2000.0, 0.0, -2.0))
+    b = ds.GetRasterBand(1)
+    b.WriteArray(np.full((40, 50), 12345, np.int16))
+    b.SetScale(0.01)
+    b.SetOffset(100.0)
+    b.SetNoDataValue(-1)
+    ds = None
+    values, gt = read_raster_over(path, 1010.0, 1950.0, 1020.0, 1960.0)
+    assert values.shape == (7, 7) and gt == (1008.0, 2.0, 0.0, 1962.0, 0.0, -2.0)
+    assert np.allclose(values, 223.45)                          # 12345 * 0.01 + 100
+    empty, _gt = read_raster_over(path, 5000.0, 5000.0, 5010.0, 5010.0)
+    assert empty.size == 0
+
+
+def test_algorithm_terrain_round_trip_in_feet(tmp_path, run_alg):
+    """autzen (feet, a LAS WKT without EPSG code): its own DTM given back gives the same model.
+
+    Measured: the same footprint (36,748 cells, none lost), DTM within 3.05e-5 ft (float32),
+    the CRS accepted although QGIS's CRS equality tells the GeoTIFF's EPSG:2994 from the LAS's
+    WKT apart.
+    """
+    from grove.core.io import read_raster
+
+    src = os.path.join(os.path.dirname(__file__), "data", "autzen", "autzen_trim.laz")
+    a_chm, a_dtm = str(tmp_path / "a_chm.tif"), str(tmp_path / "a_dtm.tif")
+    run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": a_chm, "OUTPUT_DTM": a_dtm,
+                                   "RESOLUTION": 1.0})
+    b_chm, b_dtm = str(tmp_path / "b_chm.tif"), str(tmp_path / "b_dtm.tif")
+    run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": b_chm, "OUTPUT_DTM": b_dtm,
+                                   "RESOLUTION": 1.0, "TERRAIN": a_dtm})
+    a, gta, _ = read_raster(a_dtm)
+    b, gtb, _ = read_raster(b_dtm)
+    assert gta == gtb and np.array_equal(np.isfinite(a), np.isfinite(b))
+    assert np.nanmax(np.abs(a - b)) < 1e-3                     # measured 3.05e-5 ft, 36,748 cells
+    ca, _, _ = read_raster(a_chm)
+    cb, _, _ = read_raster(b_chm)
+    assert np.nanmax(np.abs(ca - cb)) < 1e-3
+
+
 def test_algorithm_refuses_geographic_cloud(tmp_path, run_alg):
     from qgis.core import QgsProcessingException
 

@@ -441,6 +441,61 @@ def read_raster_window(path: str, band: int, window: Tuple[int, int, int, int],
     return values, valid
 
 
+def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: float,
+                     band: int = 1, budget: int = DEFAULT_GRID_BUDGET):
+    """The window of a north-up (or south-up) raster over a box, with one cell to spare.
+
+    Reads only the window (in strips), applies the band's scale and offset
+    and turns nodata (the GDAL mask band, the nodata value, non-finite
+    values) into NaN; a south-up raster is flipped.
+
+    Parameters
+    ----------
+    path : str
+    xmin, ymin, xmax, ymax : float
+        The box, in the raster's coordinates.
+    band : int
+    budget : int
+        Bytes the window may take (8 per cell).
+
+    Returns
+    -------
+    values : ndarray of float64, shape (h, w)
+        Row 0 is the north.  Empty (0, 0) when the box misses the raster.
+    geotransform : tuple of 6 floats
+        The window's, north up.
+
+    Raises
+    ------
+    InputError
+        A rotated raster, or a window larger than ``budget``.
+    """
+    info = raster_info(path, band)
+    gt = [float(v) for v in info.geotransform]
+    if gt[2] != 0.0 or gt[4] != 0.0 or gt[1] <= 0 or gt[5] == 0:
+        raise InputError(
+            f"The raster '{path}' is rotated. Warp it to a north-up grid first "
+            "(Raster > Projections > Warp).")
+    c0 = max(int(math.floor((xmin - gt[0]) / gt[1])) - 1, 0)
+    c1 = min(int(math.ceil((xmax - gt[0]) / gt[1])) + 1, info.width)
+    ra, rb = (ymax - gt[3]) / gt[5], (ymin - gt[3]) / gt[5]
+    r0 = max(int(math.floor(min(ra, rb))) - 1, 0)
+    r1 = min(int(math.ceil(max(ra, rb))) + 1, info.height)
+    if c1 <= c0 or r1 <= r0:
+        return np.empty((0, 0)), (gt[0], gt[1], 0.0, gt[3], 0.0, abs(gt[5]) * -1)
+    if 8 * (c1 - c0) * (r1 - r0) > budget:
+        raise InputError(
+            f"The window of '{path}' over the cloud is {c1 - c0} x {r1 - r0} cells, more than the "
+            "memory budget. Resample the raster to a coarser cell first (Raster > Projections > Warp).")
+    values, valid = read_raster_window(path, band, (c0, r0, c1 - c0, r1 - r0))
+    values = np.where(valid, values.astype(np.float64), np.nan)
+    x0 = gt[0] + c0 * gt[1]
+    if gt[5] > 0:                                  # south up: row 0 is the south
+        values = values[::-1]
+        return np.ascontiguousarray(values), (x0, gt[1], 0.0, gt[3] + r1 * gt[5], 0.0, -gt[5])
+    return values, (x0, gt[1], 0.0, gt[3] + r0 * gt[5], 0.0, gt[5])
+
+
 def write_binary_map(src_path: str, band: int, threshold: float, out_path: str,
                      progress=None, is_cancelled=None) -> str:
     """Write the thresholded map: 1 obstacle (``value >= threshold``), 0 driveable.

@@ -156,6 +156,9 @@ class CanopyHeightModel:
         Points that built the DSM.
     n_filled : int
         DSM cells filled by interpolation.
+    n_terrain_missing : int
+        With a terrain model: cells of the data's footprint it does not
+        cover (nodata in every raster; the footprint leaves them out).
     """
 
     grid: GridSpec
@@ -166,6 +169,7 @@ class CanopyHeightModel:
     n_ground: int
     n_surface: int
     n_filled: int
+    n_terrain_missing: int = 0
 
     def in_crs(self, units: Units) -> "CanopyHeightModel":
         """The model computed in metres, laid out and valued in the units of a CRS."""
@@ -511,8 +515,12 @@ def _tin_values(tri, z, qx, qy, out, mon):
 def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
                         params: CanopyHeightParams = CanopyHeightParams(),
                         origin=(0.0, 0.0, 0.0), progress=None,
-                        is_cancelled=None) -> CanopyHeightModel:
+                        is_cancelled=None, terrain=None) -> CanopyHeightModel:
     """DTM, DSM and canopy height (nDSM) of a classified cloud.
+
+    With ``terrain`` the heights are measured from a terrain model the user
+    has (a survey DTM, lidR's ``normalize_height(las, dtm)``) instead of the
+    cloud's ground points, which it then does not need.
 
     Parameters
     ----------
@@ -525,6 +533,12 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
         Added to ``xyz`` to get map coordinates; the grid is snapped to
         multiples of the resolution in map coordinates.
     progress, is_cancelled : callable, optional
+    terrain : (ndarray of shape (H, W), sequence of 6 floats), optional
+        A terrain model in map coordinates and the cloud's height unit:
+        its values (NaN where it has none) and its GDAL geotransform
+        (north up).  It is interpolated bilinearly between its cell
+        centres at the centres of the model's cells; cells it does not
+        cover are nodata in the DTM and the canopy height model.
 
     Returns
     -------
@@ -533,8 +547,9 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     Raises
     ------
     InputError
-        No ground points (run ``grove:csfground`` first), no DSM points,
-        bad parameters.
+        No ground points (run ``grove:csfground`` first; not with
+        ``terrain``), no DSM points, bad parameters, a rotated ``terrain``,
+        or one that does not overlap the cloud.
     MemoryBudgetError
         When the grid would not fit the memory budget.
 
@@ -568,7 +583,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
             f"({', '.join(map(str, params.exclude_classes))}). Check EXCLUDE_CLASSES.")
     ground = keep & np.isin(cls, np.asarray(params.ground_classes, dtype=cls.dtype))
     n_ground = int(ground.sum())
-    if n_ground == 0:
+    if n_ground == 0 and terrain is None:
         present = ", ".join(str(c) for c in np.unique(cls[keep])[:12])
         raise InputError(
             "The cloud has no ground points (class "
@@ -608,7 +623,18 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.step(0.08)
 
     # -- DTM on the footprint ---------------------------------------------------------
-    dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
+    if terrain is None:
+        dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
+    else:
+        dtm = terrain_on_grid(terrain[0], terrain[1], grid)
+        dtm[~footprint] = np.nan
+        if not np.isfinite(dtm).any():
+            raise InputError(
+                "The terrain model does not cover the point cloud (no cell of the cloud's "
+                "footprint lies inside it). Check that both are in the same CRS and area.")
+        n_missing = int(np.count_nonzero(footprint & ~np.isfinite(dtm)))
+        footprint = footprint & np.isfinite(dtm)
+        mon.step(0.7)
 
     # -- DSM ------------------------------------------------------------------------------
     sx = xyz[surface, 0] + ox
@@ -647,7 +673,81 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.report(1.0)
     return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm,
                              footprint=footprint, n_ground=n_ground, n_surface=n_surface,
-                             n_filled=n_filled)
+                             n_filled=n_filled,
+                             n_terrain_missing=0 if terrain is None else n_missing)
+
+
+def terrain_on_grid(values: np.ndarray, geotransform, grid: GridSpec) -> np.ndarray:
+    """A terrain raster interpolated bilinearly at the centres of ``grid``'s cells.
+
+    Between the raster's outermost cell centres and its edge the value of
+    the nearest centre row or column is kept (the cells the raster covers
+    all get a value); a NaN neighbour is left out of the weighting, and a
+    cell gets a value when at least half of its weight is finite.
+
+    Parameters
+    ----------
+    values : ndarray, shape (H, W)
+        Heights, NaN where the raster has none.
+    geotransform : sequence of 6 floats
+        GDAL's ``(x0, dx, 0, y0, 0, -dy)``, north up, in the units of ``grid``.
+    grid : GridSpec
+
+    Returns
+    -------
+    ndarray of float32, shape ``grid.shape``
+        NaN outside the raster and where less than half the weight is finite.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from grove.core.io.raster import GridSpec
+    >>> v = np.array([[0.0, 1.0], [2.0, 3.0]])          # 1 m cells, north-west at (0, 2)
+    >>> terrain_on_grid(v, (0.0, 1.0, 0.0, 2.0, 0.0, -1.0), GridSpec(0.5, 1.5, 1.0, 1, 1)).tolist()
+    [[1.5]]
+    >>> terrain_on_grid(v, (0.0, 1.0, 0.0, 2.0, 0.0, -1.0), GridSpec(0.0, 2.0, 0.5, 4, 1)).tolist()
+    [[0.0, 0.25, 0.75, 1.0]]
+    """
+    gt = [float(v) for v in geotransform]
+    if gt[2] != 0.0 or gt[4] != 0.0 or gt[1] <= 0 or gt[5] >= 0:
+        raise InputError(
+            "The terrain model is rotated or not north up. Warp it to a north-up grid first "
+            "(Raster > Projections > Warp).")
+    values = np.asarray(values, dtype=np.float64)
+    out = np.full(grid.shape, np.nan, dtype=np.float32)
+    if values.size == 0:
+        return out
+    h, w = values.shape
+    eps = 1e-6
+    xs = grid.xmin + (np.arange(grid.width) + 0.5) * grid.cell
+    fx = (xs - gt[0]) / gt[1] - 0.5          # fractional column of the raster's cell centres
+    inx = (fx >= -0.5 - eps) & (fx <= w - 0.5 + eps)
+    fx = np.clip(fx, 0.0, w - 1.0)
+    c0 = np.minimum(np.floor(fx).astype(np.int64), max(w - 2, 0))
+    c1 = np.minimum(c0 + 1, w - 1)
+    tx = (fx - c0)[None, :]
+    strip = max(1, (1 << 20) // max(grid.width, 1))      # rows per strip: about 1M cells
+    for a in range(0, grid.height, strip):
+        b = min(a + strip, grid.height)
+        ys = grid.ymax - (np.arange(a, b) + 0.5) * grid.cell
+        fy = (ys - gt[3]) / gt[5] - 0.5
+        iny = (fy >= -0.5 - eps) & (fy <= h - 0.5 + eps)
+        fy = np.clip(fy, 0.0, h - 1.0)
+        r0 = np.minimum(np.floor(fy).astype(np.int64), max(h - 2, 0))
+        r1 = np.minimum(r0 + 1, h - 1)
+        ty = (fy - r0)[:, None]
+        num = np.zeros((b - a, grid.width))
+        den = np.zeros((b - a, grid.width))
+        for rr, cc, wgt in ((r0, c0, (1 - tx) * (1 - ty)), (r0, c1, tx * (1 - ty)),
+                            (r1, c0, (1 - tx) * ty), (r1, c1, tx * ty)):
+            val = values[rr[:, None], cc[None, :]]
+            ok = np.isfinite(val) & (wgt > 0)
+            num += np.where(ok, val, 0.0) * wgt
+            den += np.where(ok, wgt, 0.0)
+        part = np.where(den >= 0.5, num / np.where(den > 0, den, 1.0), np.nan)
+        part[~(iny[:, None] & inx[None, :])] = np.nan
+        out[a:b] = part
+    return out
 
 
 def canopy_heights(dsm: np.ndarray, dtm: np.ndarray, footprint: np.ndarray) -> np.ndarray:
@@ -686,7 +786,9 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
     """The DTM of other ground points on the grid and footprint of ``model``.
 
     The DSM and the footprint do not depend on which points are ground, so a second
-    terrain for the same cloud needs only this step of :func:`canopy_height_model`.
+    terrain for the same cloud needs only this step of :func:`canopy_height_model`
+    (of a model built from ground points: one built with ``terrain`` has the
+    footprint cut to where that terrain has values).
 
     Parameters
     ----------
@@ -722,8 +824,11 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
 
 
 def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHeightParams(),
-                        progress=None, is_cancelled=None) -> CanopyHeightModel:
+                        progress=None, is_cancelled=None, terrain=None) -> CanopyHeightModel:
     """:func:`canopy_height_model` of a whole cloud, in the units of its CRS.
+
+    ``terrain`` (values, geotransform), as in :func:`canopy_height_model`,
+    is in the cloud's CRS and height unit.
 
     Withheld points are left out like the excluded classes.  The model is
     computed in metres (a cloud in feet is converted on the way in) and
@@ -741,6 +846,10 @@ def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHe
         cls[withheld] = 255                     # never ground, never surface
         params = replace(params, exclude_classes=tuple(params.exclude_classes) + (255,))
     xyz, origin = cloud.xyz_metres()
+    if terrain is not None and not units.metric:
+        values, gt = terrain
+        gt = [float(v) * units.horizontal for v in gt]
+        terrain = (np.asarray(values, dtype=np.float64) * units.vertical, gt)
     model = canopy_height_model(xyz, cls, params, origin=origin, progress=progress,
-                                is_cancelled=is_cancelled)
+                                is_cancelled=is_cancelled, terrain=terrain)
     return model.in_crs(units)
