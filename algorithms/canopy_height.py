@@ -94,7 +94,7 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
             moved = abs(p.x() - cx) + abs(p.y() - cy)
         except Exception:  # noqa: BLE001 - a failed transform means another CRS
             moved = None
-        if moved is None or moved > 0.01 or tcrs.mapUnits() != cloud_crs.mapUnits():
+        if moved is None or not moved <= 0.01 or tcrs.mapUnits() != cloud_crs.mapUnits():
             raise core.InputError(self.tr(
                 "The terrain model is in {0}, the point cloud in {1}. Reproject the terrain model "
                 "to the cloud's CRS first (Raster > Projections > Warp).").format(
@@ -123,6 +123,11 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
             raise core.InputError(self.tr("Choose a file for the canopy height model."))
 
         terrain_layer = self.parameterAsRasterLayer(parameters, self.TERRAIN, context)
+        if terrain_layer is not None:               # refused before the cloud is read
+            header = io.header_of(inp)
+            (x0, y0), (x1, y1) = header.mins[:2], header.maxs[:2]
+            self._check_terrain_crs(qgs_crs(io.crs_of_header(header)), terrain_layer,
+                                    (x0 + x1) / 2, (y0 + y1) / 2, context, feedback)
         mon = self.monitor(feedback)
         self.step(feedback, self.tr("Reading {0}").format(inp))
         cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15))
@@ -130,11 +135,11 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
         units = self.units_of(crs, feedback)
         terrain = None
         if terrain_layer is not None:
-            header = io.header_of(inp)
-            (x0, y0), (x1, y1) = header.mins[:2], header.maxs[:2]
-            self._check_terrain_crs(qgs_crs(crs), terrain_layer, (x0 + x1) / 2, (y0 + y1) / 2,
-                                    context, feedback)
-            values, gt = io.read_raster_over(terrain_layer.source(), x0, y0, x1, y1)
+            # the model's grid is snapped to the resolution: its edge cells' centres can lie up to
+            # half a cell outside the header's box
+            pad = 2.0 * params.resolution / units.horizontal
+            values, gt = io.read_raster_over(terrain_layer.source(), x0 - pad, y0 - pad, x1 + pad,
+                                             y1 + pad)
             if values.size == 0:
                 raise core.InputError(self.tr(
                     "The terrain model {0} does not cover the point cloud. Check that both are in the "

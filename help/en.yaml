@@ -43,8 +43,8 @@ canopyheight: >-
   wild values at the edges. <b>nDSM</b>: DSM - DTM with negative values clamped to 0.</p><h3>Outputs</h3><p>Float32
   GeoTIFFs (nodata -9999) in the cloud's CRS: the canopy height model (styled with a height ramp),
   optionally the terrain model (DTM) and the surface model (DSM), in absolute heights; the number
-  of ground points (GROUND_COUNT), of filled DSM cells (FILLED_CELLS) and the highest canopy (MAX_HEIGHT,
-  m).</p><p>Reference: Kattenborn, T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single
+  of ground points used (GROUND_COUNT; 0 with a terrain model), of filled DSM cells (FILLED_CELLS) and
+  the highest canopy (MAX_HEIGHT, m).</p><p>Reference: Kattenborn, T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single
   palm tree detection in plantations using UAV-based photogrammetric point clouds, ISPRS Archives
   XL-3, 139-144.</p>
 classifyground: >-

@@ -344,6 +344,52 @@ def test_terrain_raster_is_read_with_its_scale_and_only_over_the_cloud(tmp_path)
     assert np.allclose(values, 223.45)                          # 12345 * 0.01 + 100
     empty, _gt = read_raster_over(path, 5000.0, 5000.0, 5010.0, 5010.0)
     assert empty.size == 0
+    # a nodata cell and the same raster stored south up
+    ds = gdal.Open(path, gdal.GA_Update)
+    ds.GetRasterBand(1).WriteArray(np.array([[-1]], np.int16), 5, 21)   # the cell at x 1010-1012
+    ds = None
+    north, gtn = read_raster_over(path, 1010.0, 1950.0, 1020.0, 1960.0)
+    assert np.isnan(north[0 + (1962 - 1958) // 2, 1]) and np.isfinite(north).sum() == 48
+    south_path = str(tmp_path / "south.tif")
+    src = gdal.Open(path)
+    arr = src.GetRasterBand(1).ReadAsArray()
+    ds = gdal.GetDriverByName("GTiff").Create(south_path, 50, 40, 1, gdal.GDT_Int16)
+    ds.SetGeoTransform((1000.0, 2.0, 0.0, 1920.0, 0.0, 2.0))          # row 0 is the south
+    b = ds.GetRasterBand(1)
+    b.WriteArray(arr[::-1])
+    b.SetScale(0.01)
+    b.SetOffset(100.0)
+    b.SetNoDataValue(-1)
+    ds = None
+    south, gts = read_raster_over(south_path, 1010.0, 1950.0, 1020.0, 1960.0)
+    assert gts == gtn and np.array_equal(np.isnan(south), np.isnan(north))
+    assert np.allclose(south[np.isfinite(south)], north[np.isfinite(north)])
+
+
+def test_algorithm_terrain_window_reaches_the_coarse_grid_s_edge_cells(tmp_path, run_alg):
+    """A 1 m terrain raster reaching past the cloud, a 5 m model: every cell has terrain.
+
+    The model's grid is snapped to 5 m, so its edge cells' centres lie up to 2.5 m outside the
+    cloud's box; the window read from the raster must reach them. With one raster cell to spare
+    (before) the edge rows and columns had no terrain and this test fails.
+    """
+    from grove.core.io import read_raster
+
+    rng = np.random.default_rng(3)
+    n = 60000                     # the cloud spans 4.2-85.8 m: the 5 m grid's edge centres lie outside
+    x, y = X0 + 4.2 + rng.uniform(0, 81.6, n), Y0 + 4.2 + rng.uniform(0, 81.6, n)
+    xyz = np.column_stack([x, y, plane(x, y) + np.where(rng.uniform(size=n) < 0.3, 4.0, 0.0)])
+    src = write_las(tmp_path / "in.laz", xyz, np.ones(n, np.uint8))
+    dtm = _plane_raster(tmp_path / "dtm.tif", cell=1.0, size=100.0)
+    out, out_dtm = str(tmp_path / "chm.tif"), str(tmp_path / "dtm_used.tif")
+    res = run_alg("grove:canopyheight", {"INPUT": src, "OUTPUT_CHM": out, "OUTPUT_DTM": out_dtm,
+                                         "RESOLUTION": 5.0, "TERRAIN": dtm})
+    assert res["GROUND_COUNT"] == 0
+    used, gt, _ = read_raster(out_dtm)
+    cx = gt[0] + (np.arange(used.shape[1]) + 0.5) * gt[1]
+    cy = gt[3] + (np.arange(used.shape[0]) + 0.5) * gt[5]
+    assert np.isfinite(used).all()                            # no edge cell lost
+    assert np.abs(used - plane(cx[None, :], cy[:, None])).max() < 1e-3
 
 
 def test_algorithm_terrain_round_trip_in_feet(tmp_path, run_alg):

@@ -151,7 +151,7 @@ class CanopyHeightModel:
     footprint : ndarray of shape ``grid.shape``, bool
         Cells covered by the data (closing of the occupied cells).
     n_ground : int
-        Ground points used.
+        Ground points used (0 with a terrain model).
     n_surface : int
         Points that built the DSM.
     n_filled : int
@@ -634,6 +634,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
                 "footprint lies inside it). Check that both are in the same CRS and area.")
         n_missing = int(np.count_nonzero(footprint & ~np.isfinite(dtm)))
         footprint = footprint & np.isfinite(dtm)
+        n_ground = 0                             # none used
         mon.step(0.7)
 
     # -- DSM ------------------------------------------------------------------------------
