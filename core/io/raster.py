@@ -482,7 +482,7 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     r0 = max(int(math.floor(min(ra, rb))) - 1, 0)
     r1 = min(int(math.ceil(max(ra, rb))) + 1, info.height)
     if c1 <= c0 or r1 <= r0:
-        return np.empty((0, 0)), (gt[0], gt[1], 0.0, gt[3], 0.0, abs(gt[5]) * -1)
+        return np.empty((0, 0)), (gt[0], gt[1], 0.0, gt[3], 0.0, -abs(gt[5]))
     if 8 * (c1 - c0) * (r1 - r0) > budget:
         raise InputError(
             f"The window of '{path}' over the cloud is {c1 - c0} x {r1 - r0} cells, more than the "

@@ -623,6 +623,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.step(0.08)
 
     # -- DTM on the footprint ---------------------------------------------------------
+    n_missing = 0
     if terrain is None:
         dtm = _dtm_on(xyz, ground, grid, footprint, (ox, oy, oz), params, mon.sub(0.08, 0.7))
     else:
@@ -674,8 +675,7 @@ def canopy_height_model(xyz: np.ndarray, classification: np.ndarray,
     mon.report(1.0)
     return CanopyHeightModel(grid=grid, dtm=dtm, dsm=dsm, chm=chm,
                              footprint=footprint, n_ground=n_ground, n_surface=n_surface,
-                             n_filled=n_filled,
-                             n_terrain_missing=0 if terrain is None else n_missing)
+                             n_filled=n_filled, n_terrain_missing=n_missing)
 
 
 def terrain_on_grid(values: np.ndarray, geotransform, grid: GridSpec) -> np.ndarray:
