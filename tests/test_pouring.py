@@ -259,6 +259,50 @@ def test_algorithm_outputs(tmp_path, run_alg):
     assert set(np.unique(seg)) == {0, 1, 2, 3, 4}
 
 
+def test_a_scaled_integer_chm_with_a_mask_band_reads_as_heights(tmp_path, run_alg):
+    """A CHM stored as centimetres in Int16 (scale 0.01, offset -5 m) with a GDAL
+    mask band, not a nodata value: the same trees and heights as the float CHM."""
+    from osgeo import gdal
+
+    chm, g = crowns_chm(TREES)
+    path = str(tmp_path / "chm_cm.tif")
+    ds = gdal.GetDriverByName("GTiff").Create(path, g.width, g.height, 1, gdal.GDT_Int16)
+    ds.SetGeoTransform(g.geotransform)
+    ds.SetProjection(core.io.crs_to_wkt("EPSG:32632"))
+    b = ds.GetRasterBand(1)
+    raw = np.round((chm + 5.0) / 0.01).astype(np.int16)
+    raw[:20, :20] = -32000                              # masked, not a nodata value
+    b.WriteArray(raw)
+    b.SetScale(0.01)
+    b.SetOffset(-5.0)
+    b.CreateMaskBand(gdal.GMF_PER_DATASET)
+    mask = np.full(raw.shape, 255, np.uint8)
+    mask[:20, :20] = 0
+    b.GetMaskBand().WriteArray(mask)
+    ds = None
+    values, _gt, _wkt = core.io.read_raster(path)
+    assert np.isnan(values[:20, :20]).all() and np.isfinite(values[20:]).all()
+    assert np.allclose(values[20:], chm[20:], atol=0.006)
+    res = run_alg("grove:pouringtrees", {"INPUT": path, "OUTPUT_TREES": str(tmp_path / "t.gpkg")})
+    assert res["TREE_COUNT"] == 4
+    _layer, trees = _features(res["OUTPUT_TREES"])
+    heights = sorted(round(f["height"], 2) for f in trees)
+    assert heights == pytest.approx([8.0, 10.0, 12.0, 15.0], abs=0.05)
+
+
+def test_a_raster_without_georeferencing_is_refused_by_name(tmp_path, run_alg):
+    from osgeo import gdal
+    from qgis.core import QgsProcessingException
+
+    path = str(tmp_path / "plain.tif")
+    ds = gdal.GetDriverByName("GTiff").Create(path, 40, 40, 1, gdal.GDT_Float32)
+    ds.GetRasterBand(1).WriteArray(np.full((40, 40), 5.0, np.float32))
+    ds = None
+    with pytest.raises(QgsProcessingException, match="no georeferencing"):
+        run_alg("grove:pouringtrees", {"INPUT": path, "OUTPUT_TREES": str(tmp_path / "t.gpkg")})
+    assert not os.path.exists(tmp_path / "t.gpkg")
+
+
 def _palm_grid(n=6, spacing=8.0, seed=3):
     """Touching palm-like crowns (a ring of arches round a central pit) on a square grid."""
     rng = np.random.default_rng(seed)

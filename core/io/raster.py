@@ -193,29 +193,28 @@ def write_geotiff(path: str, bands: Sequence[np.ndarray], grid: GridSpec,
 
 
 def read_raster(path: str, band: int = 1):
-    """Read one band of a raster.
+    """Read one band of a raster, in strips, as the values it stands for.
+
+    The band's scale and offset are applied, and every cell that GDAL calls
+    invalid (the mask band, the nodata value) or that is not finite becomes
+    NaN, as in :func:`read_raster_over`.
 
     Returns
     -------
     values : ndarray of shape ``(height, width)``, float64, NaN where nodata
     geotransform : tuple of 6 floats
     crs_wkt : str (``''`` when the raster has none)
+
+    Raises
+    ------
+    InputError
+        The file cannot be opened, the band does not exist, or the raster has
+        no georeferencing or no real-valued data type.
     """
-    gdal, _osr = _gdal()
-    try:
-        ds = gdal.Open(path)
-    except RuntimeError as exc:
-        raise InputError(f"The raster '{path}' could not be opened: {exc}") from exc
-    if ds is None:
-        raise InputError(f"The raster '{path}' could not be opened.")
-    if band < 1 or band > ds.RasterCount:
-        raise InputError(f"The raster '{path}' has {ds.RasterCount} band(s); band {band} does not exist.")
-    b = ds.GetRasterBand(band)
-    arr = b.ReadAsArray().astype(np.float64)
-    nd = b.GetNoDataValue()
-    if nd is not None:
-        arr[arr == nd] = np.nan
-    return arr, ds.GetGeoTransform(), ds.GetProjection() or ""
+    info = raster_info(path, band)
+    values, valid = read_raster_window(path, band, (0, 0, info.width, info.height))
+    values = np.where(valid, values.astype(np.float64), np.nan)
+    return values, info.geotransform, info.crs_wkt
 
 
 def read_height_grid(path: str, band: int = 1, what: str = "canopy height model"):
@@ -243,7 +242,7 @@ def read_height_grid(path: str, band: int = 1, what: str = "canopy height model"
         A rotated grid, non-square cells, or only nodata cells.
     """
     values, gt, wkt = read_raster(path, band)
-    if abs(gt[2]) > 1e-12 or abs(gt[4]) > 1e-12:
+    if abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5]):
         raise InputError(f"The {what} is rotated; warp it to a north-up grid first "
                          "('Warp (reproject)').")
     cx, cy = abs(gt[1]), abs(gt[5])
@@ -373,15 +372,15 @@ def raster_info(path: str, band: int = 1) -> RasterInfo:
     gt = ds.GetGeoTransform(can_return_null=True)
     if gt is None:
         raise InputError(
-            f"The raster '{path}' has no georeferencing, so labels cannot be placed on "
-            "it. Georeference it first (Raster > Georeferencer).")
+            f"The raster '{path}' has no georeferencing, so it cannot be placed over "
+            "the data. Georeference it first (Raster > Georeferencer).")
     from osgeo import gdal_array
 
     code = gdal_array.GDALTypeCodeToNumericTypeCode(b.DataType)
     if code is None or np.dtype(code).kind == "c":
         raise InputError(
             f"The band {band} of '{path}' has the data type "
-            f"{gdal.GetDataTypeName(b.DataType)}, which cannot be thresholded. Use a real-valued band.")
+            f"{gdal.GetDataTypeName(b.DataType)}, which holds no real values. Use a real-valued band.")
     dtype = np.dtype(code)
     scale = b.GetScale()
     offset = b.GetOffset()
@@ -472,10 +471,15 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     """
     info = raster_info(path, band)
     gt = [float(v) for v in info.geotransform]
-    if gt[2] != 0.0 or gt[4] != 0.0 or gt[1] <= 0 or gt[5] == 0:
+    if (abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5])
+            or gt[1] == 0 or gt[5] == 0):
         raise InputError(
             f"The raster '{path}' is rotated. Warp it to a north-up grid first "
             "(Raster > Projections > Warp).")
+    if gt[1] < 0:
+        raise InputError(
+            f"The raster '{path}' runs from east to west (a negative cell width). Warp it "
+            "to a north-up grid first (Raster > Projections > Warp).")
     c0 = max(int(math.floor((xmin - gt[0]) / gt[1])) - 1, 0)
     c1 = min(int(math.ceil((xmax - gt[0]) / gt[1])) + 1, info.width)
     ra, rb = (ymax - gt[3]) / gt[5], (ymin - gt[3]) / gt[5]
