@@ -437,7 +437,10 @@ palminventory: >-
   (where ground shows between the crowns), and how it grows with the palm height, <i>s(h)</i>. Where the
   canopy shows a planting grid (peaks of its autocorrelation), <i>s</i> is raised to the square root of
   the grid's area per palm when that is larger, so young palms and crowns split into several maxima
-  do not shrink it; the log reports the grid. The automatic
+  do not shrink it; the log reports the grid. Where no grid is found near <i>s</i> (the separate
+  fronds of young palms give a first spacing of 2-3 m on a 9 m grid), the grid is searched again
+  from 2 and 4 times <i>s</i>, and used when its shortest step is more than 2.5 <i>s</i> and the crown
+  blobs at its scale number about one per grid position. The automatic
   smoothing sigma is SMOOTHING_SCALE times <i>s</i>. With fewer than 12 maxima (a few palms) DEFAULT_SPACING
   (m, a usual planting spacing) is assumed.</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW

@@ -457,6 +457,42 @@ def test_palm_params_find_pitted_touching_crowns():
     assert det.smoothing_window_used == pytest.approx(6 * 0.12 * det.crown_scale.spacing)
 
 
+def _young_palms():
+    """A CHM of young palms (stems 2.5-4 m, stars of fronds 9-11 m across on a 9.03 m square
+    grid, 60 points/m²) from the independent generator (tests/data/README.md)."""
+    d = np.load(os.path.join(os.path.dirname(__file__), "data", "young_palms", "young_palms_60.npz"))
+    x0, y0, cell, w, h = d["grid"]
+    chm = np.where(d["chm_cm"] >= 0, d["chm_cm"] / 100.0, np.nan).astype(np.float32)
+    g = core.GridSpec(float(x0), float(y0), float(cell), int(w), int(h))
+    sx, sy, size = d["scene"]
+    inner = lambda xy: ((xy[:, 0] >= sx + 5) & (xy[:, 0] <= sx + size - 5)  # noqa: E731
+                        & (xy[:, 1] >= sy + 5) & (xy[:, 1] <= sy + size - 5))
+    return chm, g, d["tops"], inner
+
+
+def test_young_palms_are_found_on_their_planting_grid_not_on_their_fronds():
+    """Each young palm is a star of fronds over a low centre: the first spacing is that of
+    the fronds (2.7 m), and the grid search around it (1.4-5.5 m) misses the 9 m grid, so
+    before the wider search every palm was split into 3-7 trees (MA 0.14). The grid found
+    from twice the first spacing holds one blob per position (0.74) and is used."""
+    chm, g, tops, inner = _young_palms()
+    det = core.detect_trees(chm, g, core.PALM_PARAMS)
+    sc = det.crown_scale
+    assert sc.first_spacing < 3.5 and sc.lattice_spacing == pytest.approx(9.03, rel=0.02)
+    assert sc.spacing == pytest.approx(sc.lattice_spacing)
+    xy = np.column_stack([det.x, det.y])
+    m = core.match_trees(tops[inner(tops)], xy[inner(xy)], 2.0)
+    assert m.mapping_accuracy == 1.0 and m.mean_dpos < 0.5
+    # without the wider search (the planting grid turned off altogether), the fronds are trees
+    from grove.core.trees.pouring import estimate_crown_scale
+
+    plain = estimate_crown_scale(chm, g, 3.5, core.PALM_PARAMS.scale_kappa,
+                                 blob_scale=core.PALM_PARAMS.marker_scale, lattice=False)
+    det0 = core.detect_trees(chm, g, replace(core.PALM_PARAMS, crown_scale=plain))
+    xy0 = np.column_stack([det0.x, det0.y])
+    assert core.match_trees(tops[inner(tops)], xy0[inner(xy0)], 2.0).mapping_accuracy < 0.3
+
+
 def test_pouring_parameter_table_matches_the_defaults():
     from dataclasses import fields
 

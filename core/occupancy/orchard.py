@@ -690,11 +690,13 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         kern = kernels(pts.shape[0])
         kept_pts = kern.take_rows(pts, keep_use, 2 * threads()) if kern is not None else pts[keep_use]
     del pts
+    sides = params.refine and params.side_step > 0
+    h_kept = h_coarse[keep_use] if (sides or params.flatten_used) else None
     if params.flatten_used:
         # the fine cloth over the heights above the ground under the band: a flat cloud on any terrain
-        kept_pts[:, 2] = h_coarse[keep_use]
-    sides = params.refine and params.side_step > 0
-    h_kept = h_coarse[keep_use] if sides else None
+        kept_pts[:, 2] = h_kept
+    if not sides:
+        h_kept = None
     if not keep_heights:
         del h_coarse
     kb = bbox(kept_pts)

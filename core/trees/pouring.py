@@ -561,6 +561,13 @@ _BLOB_RANGE = (0.7, 0.87)  # ... and it is used only 13-30 % below the first est
 #: factor above it (a larger grid is ignored); it never lowers it (crowns wider than the grid,
 #: where they interlock, need the larger scale)
 _LATTICE_MAX_RAISE = 1.5
+#: where no lattice raised the spacing, the grid is searched again from these multiples of it
+#: (the first spacing of young palms is that of their fronds: a 9 m grid lies beyond 2 s), and
+#: a grid so found, or one above 1.5 s, is used when the blob markers at its scale number this
+#: many per grid position (one per palm, some missing) -- the fronds give several per position
+_LATTICE_WIDER = (2.0, 4.0)
+_LATTICE_BLOBS = (0.5, 1.25)
+_LATTICE_FAR = 2.5
 
 
 def _block_mean(chm, f):
@@ -694,6 +701,15 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     quantity measured where no crown can hide it: young palms whose fronds
     lie below ``min_height``, crowns that show as several maxima.  It never
     lowers ``s`` (crowns wider than the grid need the larger scale).
+
+    With ``blob_scale``, where no grid raised ``s``, the grid is searched
+    again from 2 and 4 times ``s``, and a grid far above ``s`` (its shortest
+    vector longer than 2.5 ``s``) is used when the blob markers at its scale
+    number 0.5-1.25 per grid position and the maxima at its fixed point at
+    most 1.25 (:func:`_wider_lattice`).  Young palms, whose star of fronds
+    stands apart from its neighbours over a lower centre, give a first ``s``
+    of their fronds (2-3 m on a 9 m grid), and a search around it never
+    reaches the grid.
 
     Parameters
     ----------
@@ -844,14 +860,64 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     if lattice:
         mon.check()
         lat = planting_lattice(tiles, cc, spacing, min_height)
+        near = lat is not None and lat.spacing <= _LATTICE_MAX_RAISE * spacing
         if lat is not None:
             lat_spacing = lat.spacing
             if spacing < lat.spacing <= _LATTICE_MAX_RAISE * spacing:   # the area per position
                 spacing, intercept, slope = _scaled(lat.spacing / spacing, spacing, intercept, slope)
+        if blob_scale > 0 and not near:     # no grid, or one far above s: the fronds' scale?
+            wide = _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon, kappa)
+            if wide is not None:
+                lat_spacing = wide
+                spacing, intercept, slope = _scaled(wide / spacing, spacing, intercept, slope)
     mon.report(1.0)
     return CrownScale(spacing=float(spacing), probe_sigma=float(ladder[i]), n_maxima=int(n),
                       canopy_area=area, intercept=intercept, slope=slope,
                       first_spacing=first, lattice_spacing=float(lat_spacing))
+
+
+def _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon, kappa=0.18):
+    """A planting grid far above ``spacing`` that the blobs confirm (its spacing, m), or None.
+
+    The candidates, each only when its shortest vector is longer than :data:`_LATTICE_FAR`
+    times ``spacing``: ``lat``, then the first grid found by searching again from each of
+    :data:`_LATTICE_WIDER` times ``spacing``.  A grid's second shell lies at about twice its
+    spacing, and the autocorrelation can make it the grid (the first search's grid of a
+    close planting with gaps and broadleaf trees, or a search from 2 ``spacing`` that cuts
+    off the vectors just under ``spacing``); young palms' grids lie 2.6-6 times their fronds'
+    spacing.  One is confirmed when the blob markers at
+    ``blob_scale`` times its spacing number :data:`_LATTICE_BLOBS` per grid position over the
+    tiles' valid cells: one blob per crown on the grid, not several per crown (fronds) nor
+    one per several crowns; and when the CHM smoothed at ``kappa`` times its spacing (the
+    estimator's own fixed point) holds at most as many maxima per grid position.  On a grid
+    two or more palms wide (every other row of a close planting) the blobs of that scale merge
+    the palms, but each palm keeps its own maximum; fewer maxima than positions are palms too
+    low for ``min_height`` once smoothed, or missing.
+    """
+    def far(g):       # shortest vector beyond the second shell of a grid at ``spacing``
+        return g is not None and min(math.hypot(*g.v1), math.hypot(*g.v2)) > _LATTICE_FAR * spacing
+
+    cands = [lat] if far(lat) else []
+    for k in _LATTICE_WIDER:
+        mon.check()
+        found = planting_lattice(tiles, cc, k * spacing, min_height)
+        if far(found):
+            cands.append(found)
+            break
+    valid = float(sum(np.count_nonzero(np.isfinite(t)) for t in tiles)) * cc * cc
+    for c in cands:
+        mon.check()
+        nb = sum(len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]),
+                                  blob_scale * c.spacing, min_height)[0]) for t in tiles)
+        positions = max(valid / (c.spacing * c.spacing), 1e-9)
+        if not _LATTICE_BLOBS[0] <= nb / positions <= _LATTICE_BLOBS[1]:
+            continue
+        sig_px = kappa * c.spacing / cc
+        nm = sum(_maxima(smooth_chm(t, 6.0 * sig_px), min_height, _SCALE_WINDOW * sig_px,
+                         count_only=True) for t in tiles)
+        if nm / positions <= _LATTICE_BLOBS[1]:     # fewer: palms too low or missing
+            return float(c.spacing)
+    return None
 
 
 def blob_markers(chm: np.ndarray, grid: GridSpec, sigma: float, min_height: float = 3.5):
