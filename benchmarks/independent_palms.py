@@ -10,12 +10,12 @@ lidar-like and photogrammetry-like sensors.  Two scene lists, fixed seeds:
   young palms' fault (the crown spacing of their fronds) and every scene was looked at while
   fixing it, so it is not validation.
 * ``val`` (``independent/val_scenes.py``, seeds 501-518): 12 young, 3 mixed-age, 3 adult
-  plantations, made after the fix's rule was written, run once to validate it.
+  plantations, made after the fix's first rule was written and seen while refining it.
 
 Each scene is generated in memory, mapped with ``grove.core.palm_inventory`` and its defaults
 (the true ground classes), and scored within 2 m against the stems whose canopy top reaches
 the default minimum height (3.5 m), 5 m inside the scene's edge.  Beside it: a lidR-style
-``lmf(ws = 5)`` on a 1 px Gaussian of the same CHM (``lidr_lmf``).  Usage::
+``lmf(ws = 5)`` on a 1 px Gaussian of the same CHM (``lidr_lmf``, ``hmin`` 2 m).  Usage::
 
     .venv/bin/python benchmarks/independent_palms.py [--set val|probe] [--names v501,...]
 """

@@ -538,8 +538,9 @@ pouringtrees: >-
   FRAGMENT_AREA or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
   sqrt(canopy area / number of maxima) of the maxima of the CHM smoothed with a sigma of 0.18 <i>s</i>
   (a fixed point), at least 0.9 times the median distance between neighbouring maxima (or the square
-  root of the area per tree of a planting grid, where the canopy shows one), and how it grows with the
-  tree height, <i>s(h)</i>. The automatic smoothing sigma is
+  root of the area per tree of a planting grid, where the canopy shows one, also a grid far above the
+  first spacing that the crown blobs confirm, as for young palms; see <i>Palm inventory</i>), and how it
+  grows with the tree height, <i>s(h)</i>. The automatic smoothing sigma is
   SMOOTHING_SCALE times <i>s</i> (0.08 by default; the palm inventory uses 0.12). A CHM with fewer than
   12 maxima says nothing about the spacing: DEFAULT_SPACING (m) is assumed.</dd><dt>Top window as a
   fraction of the crown spacing (TOP_WINDOW; advanced, default 0 = use the radius)</dt><dd>A top must be

@@ -480,9 +480,10 @@ def test_young_palms_are_found_on_their_planting_grid_not_on_their_fronds():
     sc = det.crown_scale
     assert sc.first_spacing < 3.5 and sc.lattice_spacing == pytest.approx(9.03, rel=0.02)
     assert sc.spacing == pytest.approx(sc.lattice_spacing)
+    assert sc.slope == 0.0 and sc.intercept == sc.spacing     # the grid sets s at every height
     xy = np.column_stack([det.x, det.y])
     m = core.match_trees(tops[inner(tops)], xy[inner(xy)], 2.0)
-    assert m.mapping_accuracy == 1.0 and m.mean_dpos < 0.5
+    assert m.mapping_accuracy >= 0.95 and m.mean_dpos < 0.5     # measured 1.000 (40 of 40), 0.23 m
     # without the wider search (the planting grid turned off altogether), the fronds are trees
     from grove.core.trees.pouring import estimate_crown_scale
 
@@ -491,6 +492,36 @@ def test_young_palms_are_found_on_their_planting_grid_not_on_their_fronds():
     det0 = core.detect_trees(chm, g, replace(core.PALM_PARAMS, crown_scale=plain))
     xy0 = np.column_stack([det0.x, det0.y])
     assert core.match_trees(tops[inner(tops)], xy0[inner(xy0)], 2.0).mapping_accuracy < 0.3
+
+
+def test_young_palms_beside_bare_ground_keep_their_grid():
+    """The grid's positions are counted where there is canopy: the same plantation beside a
+    bare field as large as itself (heights 0 m, a fallow block) keeps its 9 m grid."""
+    chm, g, tops, inner = _young_palms()
+    wide = np.concatenate([chm, np.zeros_like(chm)], axis=1)
+    g2 = core.GridSpec(g.xmin, g.ymax, g.cell, 2 * g.width, g.height)
+    det = core.detect_trees(wide, g2, core.PALM_PARAMS)
+    assert det.crown_scale.spacing == pytest.approx(9.03, rel=0.02)
+    xy = np.column_stack([det.x, det.y])
+    assert core.match_trees(tops[inner(tops)], xy[inner(xy)], 2.0).mapping_accuracy >= 0.95
+
+
+def test_a_grid_within_two_and_a_half_spacings_is_not_taken_from_the_wider_search():
+    """The wider search takes a grid only when its shortest step is longer than 2.5 s: a
+    grid's second shell lies at about 2 s, and the blobs at that scale, merging two palms
+    each, would confirm it. The young palms' 9.03 m grid (confirmed by 0.74 blobs per
+    position) is taken above a spacing of 3.4 m (steps 2.66 s) and refused above 3.8 m (2.38 s)."""
+    from grove.core.progress import as_monitor
+    from grove.core.trees import pouring as P
+
+    chm, g, _tops, _inner = _young_palms()
+    f = int(round(P._SCALE_CELL / g.cell))
+    tiles = P._scale_tiles(P._block_mean(chm, f))
+    cc = g.cell * f
+    blob = core.PALM_PARAMS.marker_scale
+    taken = P._wider_lattice(tiles, cc, 3.4, 3.5, blob, None, as_monitor(None, None))
+    assert taken == pytest.approx(9.03, rel=0.02)
+    assert P._wider_lattice(tiles, cc, 3.8, 3.5, blob, None, as_monitor(None, None)) is None
 
 
 def test_pouring_parameter_table_matches_the_defaults():

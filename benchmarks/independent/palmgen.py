@@ -87,7 +87,7 @@ class SceneParams:
     penetration: float = 0.15     # survival of points below the top surface
     noise: float = 0.05           # sd of xyz noise (m)
     outliers: float = 2e-4        # fraction of outliers (within +-1.5 m of the surface)
-    # mixed-age extension (probe_palm_val only; None = original generator, identical output)
+    # mixed-age extension (val_scenes.py only; None = the first probe's generator, identical output)
     # dict: young_dir_deg (direction of the normal of the block boundary, deg), young_offset (m,
     # boundary passes through centre + offset*normal; palms with (p - c).n > offset are young),
     # young_h_mean, young_h_trend, young_h_wave, young_h_noise, young_h_clip (lo, hi),

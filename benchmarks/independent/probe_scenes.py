@@ -1,5 +1,5 @@
 """Build the probe scene set (fixed seeds). Writes scenes/<name>.las, <name>_unclassified.las,
-<name>_truth.csv and scenes/scenes.json.  Run: /work/main/.venv/bin/python make_scenes.py"""
+<name>_truth.csv and scenes/scenes.json.  Run from this folder: python probe_scenes.py"""
 import json, os, itertools, numpy as np
 from palmgen import SceneParams, generate, write_las
 

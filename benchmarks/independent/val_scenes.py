@@ -1,9 +1,9 @@
-"""Held-out validation scenes (young / mixed-age / adult control), seeds 501-518.
-Same conventions as ../probe_palm/make_scenes.py: scenes/<name>.las (ground 2, rest 1),
+"""Further scenes (young / mixed-age / adult control), seeds 501-518 (seen while fixing).
+Same conventions as probe_scenes.py: scenes/<name>.las (ground 2, rest 1),
 <name>_unclassified.las (all 1), <name>_truth.csv, scenes/scenes.json (all parameters + origin).
-palmgen.py here is ../probe_palm/palmgen.py plus an optional `mix` field (mixed-age blocks);
+palmgen.py is the first probe's generator plus an optional `mix` field (mixed-age blocks);
 with mix=None the output is identical to the original generator.
-Run: /work/main/.venv/bin/python make_val.py"""
+Run from this folder: python val_scenes.py"""
 import json, os, numpy as np
 from palmgen import SceneParams, generate, write_las, is_young
 

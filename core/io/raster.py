@@ -213,7 +213,8 @@ def read_raster(path: str, band: int = 1):
     """
     info = raster_info(path, band)
     values, valid = read_raster_window(path, band, (0, 0, info.width, info.height))
-    values = np.where(valid, values.astype(np.float64), np.nan)
+    values = values.astype(np.float64, copy=False)
+    values[~valid] = np.nan
     return values, info.geotransform, info.crs_wkt
 
 
@@ -372,8 +373,8 @@ def raster_info(path: str, band: int = 1) -> RasterInfo:
     gt = ds.GetGeoTransform(can_return_null=True)
     if gt is None:
         raise InputError(
-            f"The raster '{path}' has no georeferencing, so it cannot be placed over "
-            "the data. Georeference it first (Raster > Georeferencer).")
+            f"The raster '{path}' has no georeferencing, so its cells have no map position. "
+            "Georeference it first (Raster > Georeferencer).")
     from osgeo import gdal_array
 
     code = gdal_array.GDALTypeCodeToNumericTypeCode(b.DataType)
@@ -492,7 +493,8 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
             f"The window of '{path}' over the cloud is {c1 - c0} x {r1 - r0} cells, more than the "
             "memory budget. Resample the raster to a coarser cell first (Raster > Projections > Warp).")
     values, valid = read_raster_window(path, band, (c0, r0, c1 - c0, r1 - r0))
-    values = np.where(valid, values.astype(np.float64), np.nan)
+    values = values.astype(np.float64, copy=False)
+    values[~valid] = np.nan
     x0 = gt[0] + c0 * gt[1]
     if gt[5] > 0:                                  # south up: row 0 is the south
         values = values[::-1]

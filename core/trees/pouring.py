@@ -561,13 +561,16 @@ _BLOB_RANGE = (0.7, 0.87)  # ... and it is used only 13-30 % below the first est
 #: factor above it (a larger grid is ignored); it never lowers it (crowns wider than the grid,
 #: where they interlock, need the larger scale)
 _LATTICE_MAX_RAISE = 1.5
-#: where no lattice raised the spacing, the grid is searched again from these multiples of it
-#: (the first spacing of young palms is that of their fronds: a 9 m grid lies beyond 2 s), and
-#: a grid so found, or one above 1.5 s, is used when the blob markers at its scale number this
-#: many per grid position (one per palm, some missing) -- the fronds give several per position
+#: where the first search found no grid at or below 1.5 s, the grid is searched again from these
+#: multiples of s (the first spacing of young palms is that of their fronds: a 9 m grid lies
+#: beyond the first search's 2 s) ...
 _LATTICE_WIDER = (2.0, 4.0)
-_LATTICE_BLOBS = (0.5, 1.25)
+#: ... and a grid is a candidate only when its shortest vector is longer than this times s (a
+#: grid's second shell lies at about 2 s; chosen on the plantation family's seeds 104-106)
 _LATTICE_FAR = 2.5
+#: ... and used when the blob markers at its scale number this many per grid position over the
+#: canopy's support (one per palm, some missing; the fronds give several per position)
+_LATTICE_BLOBS = (0.5, 1.25)
 
 
 def _block_mean(chm, f):
@@ -702,14 +705,17 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     lie below ``min_height``, crowns that show as several maxima.  It never
     lowers ``s`` (crowns wider than the grid need the larger scale).
 
-    With ``blob_scale``, where no grid raised ``s``, the grid is searched
-    again from 2 and 4 times ``s``, and a grid far above ``s`` (its shortest
-    vector longer than 2.5 ``s``) is used when the blob markers at its scale
-    number 0.5-1.25 per grid position and the maxima at its fixed point at
-    most 1.25 (:func:`_wider_lattice`).  Young palms, whose star of fronds
+    With ``blob_scale``, where the first search found no grid at or below
+    1.5 ``s``, the grid is searched again from 2 and 4 times ``s``, and a
+    grid far above ``s`` (its shortest vector longer than 2.5 ``s``) is used
+    when the blob markers at its scale number 0.5-1.25 per grid position
+    over the canopy's support (:func:`_wider_lattice`); ``s`` is then the
+    grid's spacing at every height.  Young palms, whose star of fronds
     stands apart from its neighbours over a lower centre, give a first ``s``
-    of their fronds (2-3 m on a 9 m grid), and a search around it never
-    reaches the grid.
+    of their fronds (1.3-3 m on 8-10 m grids), and a search around it never
+    reaches the grid.  This runs for ``grove:pouringtrees`` as well (its
+    markers are on by default); on the generated forests and the real plots
+    it changed nothing.
 
     Parameters
     ----------
@@ -866,57 +872,83 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
             if spacing < lat.spacing <= _LATTICE_MAX_RAISE * spacing:   # the area per position
                 spacing, intercept, slope = _scaled(lat.spacing / spacing, spacing, intercept, slope)
         if blob_scale > 0 and not near:     # no grid, or one far above s: the fronds' scale?
-            wide = _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon, kappa)
+            wide = _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon)
             if wide is not None:
+                # the height relation was measured on the fronds: the grid alone sets the scale
                 lat_spacing = wide
-                spacing, intercept, slope = _scaled(wide / spacing, spacing, intercept, slope)
+                spacing, intercept, slope = wide, wide, 0.0
     mon.report(1.0)
     return CrownScale(spacing=float(spacing), probe_sigma=float(ladder[i]), n_maxima=int(n),
                       canopy_area=area, intercept=intercept, slope=slope,
                       first_spacing=first, lattice_spacing=float(lat_spacing))
 
 
-def _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon, kappa=0.18):
-    """A planting grid far above ``spacing`` that the blobs confirm (its spacing, m), or None.
+def _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon):
+    """A planting grid far above ``spacing`` that the crown blobs confirm, or None.
 
+    Parameters
+    ----------
+    tiles : list of ndarray
+        The estimator's CHM tiles (cells of ``cc`` m, NaN = nodata).
+    cc : float
+        Their cell size (m).
+    spacing : float
+        The spacing so far (m).
+    min_height : float
+    blob_scale : float
+        The blob markers' scale as a fraction of a spacing (``marker_scale``).
+    lat : Lattice or None
+        The first search's grid.
+    mon : progress monitor
+
+    Returns
+    -------
+    float or None
+        The grid's spacing (square root of its area per position, m).
+
+    Notes
+    -----
     The candidates, each only when its shortest vector is longer than :data:`_LATTICE_FAR`
     times ``spacing``: ``lat``, then the first grid found by searching again from each of
     :data:`_LATTICE_WIDER` times ``spacing``.  A grid's second shell lies at about twice its
-    spacing, and the autocorrelation can make it the grid (the first search's grid of a
-    close planting with gaps and broadleaf trees, or a search from 2 ``spacing`` that cuts
-    off the vectors just under ``spacing``); young palms' grids lie 2.6-6 times their fronds'
-    spacing.  One is confirmed when the blob markers at
-    ``blob_scale`` times its spacing number :data:`_LATTICE_BLOBS` per grid position over the
-    tiles' valid cells: one blob per crown on the grid, not several per crown (fronds) nor
-    one per several crowns; and when the CHM smoothed at ``kappa`` times its spacing (the
-    estimator's own fixed point) holds at most as many maxima per grid position.  On a grid
-    two or more palms wide (every other row of a close planting) the blobs of that scale merge
-    the palms, but each palm keeps its own maximum; fewer maxima than positions are palms too
-    low for ``min_height`` once smoothed, or missing.
+    spacing, and the autocorrelation can return it as the grid (the first search on a close
+    planting with gaps and broadleaf trees, or a search from 2 ``spacing`` that cuts off the
+    vectors just under ``spacing``).  A candidate is confirmed when the blob markers at
+    ``blob_scale`` times its spacing number :data:`_LATTICE_BLOBS` per grid position: one
+    blob per crown on the grid, not several per crown (fronds).  The positions are counted
+    over the canopy's support (cells within half a grid spacing of a cell at or above
+    ``min_height``), so that bare margins, roads and fallow blocks in the raster do not dilute
+    the count.
     """
+    from scipy import ndimage
+
     def far(g):       # shortest vector beyond the second shell of a grid at ``spacing``
         return g is not None and min(math.hypot(*g.v1), math.hypot(*g.v2)) > _LATTICE_FAR * spacing
 
-    cands = [lat] if far(lat) else []
+    def confirmed(g):
+        mon.check()
+        r = max(1, int(round(0.5 * g.spacing / cc)))
+        yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
+        disc = (xx * xx + yy * yy) <= r * r
+        support = 0
+        nb = 0
+        for t in tiles:
+            with np.errstate(invalid="ignore"):
+                tall = t >= min_height
+            support += int(np.count_nonzero(ndimage.binary_dilation(tall, structure=disc)
+                                            & np.isfinite(t)))
+            nb += len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]),
+                                   blob_scale * g.spacing, min_height)[0])
+        positions = support * cc * cc / (g.spacing * g.spacing)
+        return positions > 0 and _LATTICE_BLOBS[0] <= nb / positions <= _LATTICE_BLOBS[1]
+
+    if far(lat) and confirmed(lat):
+        return float(lat.spacing)
     for k in _LATTICE_WIDER:
         mon.check()
         found = planting_lattice(tiles, cc, k * spacing, min_height)
         if far(found):
-            cands.append(found)
-            break
-    valid = float(sum(np.count_nonzero(np.isfinite(t)) for t in tiles)) * cc * cc
-    for c in cands:
-        mon.check()
-        nb = sum(len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]),
-                                  blob_scale * c.spacing, min_height)[0]) for t in tiles)
-        positions = max(valid / (c.spacing * c.spacing), 1e-9)
-        if not _LATTICE_BLOBS[0] <= nb / positions <= _LATTICE_BLOBS[1]:
-            continue
-        sig_px = kappa * c.spacing / cc
-        nm = sum(_maxima(smooth_chm(t, 6.0 * sig_px), min_height, _SCALE_WINDOW * sig_px,
-                         count_only=True) for t in tiles)
-        if nm / positions <= _LATTICE_BLOBS[1]:     # fewer: palms too low or missing
-            return float(c.spacing)
+            return float(found.spacing) if confirmed(found) else None
     return None
 
 
