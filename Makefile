@@ -70,7 +70,9 @@ bench-accuracy: setup
 		&& $(PY) benchmarks/orchard_accuracy.py > benchmarks/out/accuracy_orchard.md \
 		&& $(PY) benchmarks/ground_accuracy.py > benchmarks/out/accuracy_ground.md \
 		&& $(PY) benchmarks/forest_family.py > benchmarks/out/accuracy_forests.md \
-		&& echo "benchmarks/out/accuracy_{trees,orchard,ground,forests}.md written"
+		&& $(PY) benchmarks/independent_palms.py > benchmarks/out/accuracy_independent_palms.md \
+		&& $(PY) benchmarks/independent_orchards.py > benchmarks/out/accuracy_independent_orchards.md \
+		&& echo "benchmarks/out/accuracy_{trees,orchard,ground,forests,independent_palms,independent_orchards}.md written"
 
 lint: setup
 	@cd $(ROOT) && $(PY) -m ruff check . && $(PY) scripts/check_imports.py

@@ -251,14 +251,15 @@ def _check_geotransform(geotransform) -> tuple:
     gt = tuple(float(g) for g in geotransform)
     if len(gt) != 6:
         raise InputError("The raster has no valid geotransform; georeference it first.")
-    if gt[2] != 0.0 or gt[4] != 0.0:
+    if gt[1] == 0.0 or gt[5] == 0.0 or not all(map(math.isfinite, gt)):
+        raise InputError("The raster's cell size is zero or not finite; check its georeferencing.")
+    if abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5]):
         raise InputError(
             "The raster is rotated or sheared (its geotransform has rotation "
             "terms). Warp it to a north-up grid first with 'Warp (reproject)'."
         )
-    if gt[1] == 0.0 or gt[5] == 0.0 or not all(map(math.isfinite, gt)):
-        raise InputError("The raster's cell size is zero or not finite; check its georeferencing.")
-    return gt
+    # rotation terms below 1e-9 of a cell (rounding in a GeoTIFF's tags) are none
+    return (gt[0], gt[1], 0.0, gt[3], 0.0, gt[5])
 
 
 def rasterize_labels(polygons: Sequence[Sequence[np.ndarray]], obstacle: Sequence[bool],
