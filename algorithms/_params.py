@@ -231,6 +231,10 @@ POURING_PARAMS = [
     ("ORPHAN_DROP", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                       "Markers without a top: ... this far below the top beside it (m)"),
      1.0, 0.0, True, "orphan_drop"),
+    ("LOW_TOP_DEPTH", QT_TRANSLATE_NOOP("GroveAlgorithm",
+                                        "Low crowns: a second pour this far below the minimum height (m; "
+                                        "0 = off)"),
+     0.0, 0.0, True, "low_top_depth"),
 ]
 
 #: The names of POURING_PARAMS, in order.

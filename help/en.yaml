@@ -471,7 +471,12 @@ palminventory: >-
   surface rises all the way to a neighbour's top has no top of its own. Such a palm is placed at its
   marker, which lies downhill of its top (0.5-0.6 m in the median, 1-1.3 m at the 90th percentile),
   and its crown is cut short on the side of the taller neighbour. On the validation plantations it
-  cut the omissions from 78 to 59 and added one commission. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
+  cut the omissions from 78 to 59 and added one commission. 0 = off.</dd><dt>Low crowns
+  (LOW_TOP_DEPTH; advanced, default 0.5 m)</dt><dd>The smoothing lowers the peak of a small crown, so a
+  young palm whose top reaches the minimum height can have no smoothed cell above it and be missed. A
+  second pour from MIN_HEIGHT minus LOW_TOP_DEPTH adds each of its tops that lies outside every crown
+  already found, with its part of the second segment, when the unsmoothed canopy height there reaches
+  MIN_HEIGHT. The crowns already found stay as they are. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
   <i>GROUND_SOURCE</i> says where the ground came from (classes, csf or model); <i>TREE_COUNT</i>
@@ -572,7 +577,11 @@ pouringtrees: >-
   (ORPHAN_DISTANCE, ORPHAN_DROP; advanced, default 0.6 and 1 m; 0 = off)</dt><dd>With blob markers: a marker
   farther than ORPHAN_DISTANCE times <i>s</i> from every top, where the smoothed CHM lies more than
   ORPHAN_DROP (m) below the top of the segment holding it, becomes a tree of its own (a lower crown on
-  a taller neighbour's flank), placed at the marker. The same for palms.</dd></dl><h3>Outputs</h3><p><b>Tree
+  a taller neighbour's flank), placed at the marker. The same for palms.</dd><dt>Low crowns
+  (LOW_TOP_DEPTH; advanced, default 0 = off)</dt><dd>A second pour from MIN_HEIGHT minus LOW_TOP_DEPTH
+  adds each of its tops outside every crown already found, when the unsmoothed CHM there reaches
+  MIN_HEIGHT: small crowns whose smoothed peak the smoothing pushed below the minimum height. Palms
+  0.5 m.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of
   the unsmoothed CHM within the crown, m), <i>crown_area</i> (m², of the crown polygon), <i>crown_diameter</i>
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
@@ -831,8 +840,8 @@ palminventorytiles: >-
   default 9 m, TOP_WINDOW default 0.25), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
   default 0.6), blob markers (MARKER_SCALE default 0.28), the closest tops of two trees
-  (MIN_TOP_DISTANCE default 0.35) and markers without a top (ORPHAN_DISTANCE default 0.6,
-  ORPHAN_DROP default 1 m; advanced)</dt><dd>As in
+  (MIN_TOP_DISTANCE default 0.35), markers without a top (ORPHAN_DISTANCE default 0.6,
+  ORPHAN_DROP default 1 m) and low crowns (LOW_TOP_DEPTH default 0.5 m; advanced)</dt><dd>As in
   grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells

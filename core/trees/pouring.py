@@ -230,6 +230,13 @@ class PouringParams:
         The position of a tree is the centroid of its crown cells within this
         height (m) below its smoothed top, default 0.5 (palms 0.75).  0: the
         highest cell.
+    low_top_depth : float
+        Low crowns (m, default 0 = off; palms 0.5): the smoothing lowers the peak of a small
+        crown, so one whose top reaches ``min_height`` can have no smoothed cell above it.
+        A second pour from ``min_height - low_top_depth`` adds each of its tops that lies
+        outside every crown of the first, with its part of the second segment outside them,
+        when the unsmoothed CHM there reaches ``min_height``.  The crowns of the first pour
+        are left as they are.
     saddle_rise : float
         Rise (m) after a descent along a ray that marks a saddle, default 0.5.
     radius_tolerance : float
@@ -269,6 +276,7 @@ class PouringParams:
     orphan_distance: float = 0.6
     orphan_drop: float = 1.0
     top_depth: float = 0.5
+    low_top_depth: float = 0.0
     saddle_rise: float = 0.5
     radius_tolerance: float = 0.35
     min_border_angle: float = 60.0
@@ -316,6 +324,8 @@ class PouringParams:
             (self.orphan_drop >= 0 and math.isfinite(self.orphan_drop),
              "ORPHAN_DROP must be a non-negative number of metres, e.g. 1"),
             (self.top_depth >= 0, "TOP_DEPTH must not be negative"),
+            (self.low_top_depth >= 0 and math.isfinite(self.low_top_depth),
+             "LOW_TOP_DEPTH must be 0 (off) or a number of metres, e.g. 0.5"),
             (self.saddle_rise > 0, "SADDLE_RISE must be a positive number of metres, e.g. 0.5"),
             (self.radius_tolerance > 0, "RADIUS_TOLERANCE must be positive, e.g. 0.35"),
             (0 <= self.min_border_angle < 180, "MIN_BORDER_ANGLE must be in 0-180 degrees, e.g. 60"),
@@ -347,7 +357,7 @@ PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
                             fragment_distance=0.6, marker_scale=0.28, min_top_distance=0.35,
-                            orphan_distance=0.6, top_depth=0.75)
+                            orphan_distance=0.6, top_depth=0.75, low_top_depth=0.5)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
@@ -1777,6 +1787,10 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
                                             top_radius, mon.sub(0.1, 0.6), shape_merge=shape,
                                             markers=markers)
     n_markers = 0 if markers is None else len(markers[0])
+    if params.low_top_depth > 0:
+        seg, top_rc, top_value = _low_tops(chm, smoothed, seg, top_rc, top_value, params,
+                                           top_radius, shape, markers, cell)
+    mon.check()
     if params.fragment_area > 0 and scale is not None and scale.valid and len(top_value) > 1:
         sp = scale.spacing / cell
         seg, top_rc, top_value, joined = _absorb_fragments(
@@ -1881,6 +1895,33 @@ def _near_max(chm, seg, rc, ids, radius, default):
         if np.isfinite(v.max()):
             out[k] = float(v.max())
     return out
+
+
+def _low_tops(chm, smoothed, seg, top_rc, top_value, params, top_radius, shape, markers, cell):
+    """Add the low crowns of a second pour from ``min_height - low_top_depth`` (see
+    :class:`PouringParams`); returns ``seg, top_rc, top_value`` with the new tops appended."""
+    from scipy import ndimage
+
+    low = params.min_height - params.low_top_depth
+    seg2, rc2, v2, _ = pour(smoothed, low, params.min_prominence, params.merge_distance / cell,
+                            params.merge_prominence, top_radius, shape_merge=shape, markers=markers)
+    if not len(v2):
+        return seg, top_rc, top_value
+    r = np.clip(rc2[:, 0].astype(np.int64), 0, seg.shape[0] - 1)
+    c = np.clip(rc2[:, 1].astype(np.int64), 0, seg.shape[1] - 1)
+    outside = seg[r, c] == 0
+    part = np.where(seg == 0, seg2, 0)
+    raw = np.where(np.isfinite(chm), chm, -np.inf)
+    n2 = len(v2)
+    high = ndimage.maximum(raw, part, np.arange(1, n2 + 1)) if part.any() else np.full(n2, -np.inf)
+    take = np.flatnonzero(outside & (np.asarray(high) >= params.min_height))
+    if not len(take):
+        return seg, top_rc, top_value
+    n = len(top_value)
+    lut = np.zeros(n2 + 1, dtype=seg.dtype)
+    lut[take + 1] = np.arange(n + 1, n + 1 + len(take), dtype=seg.dtype)
+    seg = np.where(seg == 0, lut[part], seg).astype(seg.dtype)
+    return seg, np.vstack([top_rc, rc2[take]]), np.r_[top_value, v2[take]]
 
 
 def _merge_close_tops(seg, top_rc, top_value, limit_px):
