@@ -408,7 +408,7 @@ palminventory: >-
   apart; the window used is reported (SMOOTHING_USED, m). A number fixes it (5 m, sigma 0.83 m, is
   the paper's palm setting of 20 px at 0.25 m); a window of one cell or less = no smoothing.
   Smoothing removes the small maxima of fronds; too much merges neighbouring palms.</dd><dt>Minimum
-  tree height (m, default 3.5)</dt><dd>Lower maxima are no trees, and crowns stop at this height.</dd><dt>Maximum
+  tree height (m, default 3.5)</dt><dd>Lower maxima are no trees, and crowns stop at this height, except the low crowns of LOW_TOP_DEPTH (below).</dd><dt>Maximum
   crown radius (m, default 7; 0 = automatic)</dt><dd>Longest ray; bounds a crown. 0: the crown spacing,
   at least 3 m.</dd><dt>Number of rays (default
   32)</dt><dd>Vertices of each crown polygon (one ray every 11.25°).</dd><dt>Top window radius (m,

@@ -524,29 +524,36 @@ def test_a_grid_within_two_and_a_half_spacings_is_not_taken_from_the_wider_searc
     assert P._wider_lattice(tiles, cc, 3.8, 3.5, blob, None, as_monitor(None, None)) is None
 
 
-def test_a_young_palm_whose_smoothed_peak_is_below_the_minimum_height_is_found():
-    """A young palm among adults (a cone whose top is 4.0 m): the palm smoothing lowers its
-    peak to 3.04 m, under the 3.5 m minimum height, so the first pour has no cell of it. The
-    second pour from 3.0 m (LOW_TOP_DEPTH 0.5) adds it, as its unsmoothed top reaches 3.5 m,
-    and leaves the other 35 palms where they were."""
+def _with_young_palm(top, slope):
+    """The touching palm grid with palm 14 replaced by a cone ``top - slope * d`` (m)."""
     chm, g, ref = _palm_grid()
     xs, ys = g.centres()
     xx, yy = np.meshgrid(xs, ys)
     x, y = ref[14]
     d = np.hypot(xx - x, yy - y)
-    chm = np.where(d < 3.8, np.maximum(0.2, 4.0 - 0.8 * d), chm).astype(np.float32)
+    chm = np.where(d < 3.8, np.maximum(0.2, top - slope * d), chm).astype(np.float32)
+    return chm, g, ref, (x, y), np.unravel_index(np.argmin(d), d.shape)
+
+
+def test_a_young_palm_whose_smoothed_peak_is_below_the_minimum_height_is_found():
+    """A young palm among adults (a cone whose top is 4.3 m): the palm smoothing lowers its
+    peak to 3.22 m, under the 3.5 m minimum height, so the first pour has no cell of it. The
+    second pour from 3.0 m (LOW_TOP_DEPTH 0.5) adds it, as its unsmoothed top reaches 3.5 m,
+    and leaves the other 35 palms where they were."""
+    chm, g, ref, (x, y), centre = _with_young_palm(4.3, 0.9)
     det = core.detect_trees(chm, g, core.PALM_PARAMS)
     assert core.PALM_PARAMS.low_top_depth == 0.5
+    assert 3.0 < det.smoothed[centre] < 3.5
     m = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0)
     assert m.mapping_accuracy == 1.0 and m.n_detected == 36
     young = int(np.argmin(np.hypot(det.x - x, det.y - y)))
     assert np.hypot(det.x[young] - x, det.y[young] - y) < 0.3
-    assert det.height[young] == pytest.approx(4.0, abs=0.1)
-    assert det.smoothed[np.unravel_index(np.argmin(d), d.shape)] < 3.5
+    assert det.height[young] == pytest.approx(4.3, abs=0.1)
     off = core.detect_trees(chm, g, replace(core.PALM_PARAMS, low_top_depth=0.0))
     assert len(off.x) == 35 and np.hypot(off.x - x, off.y - y).min() > 2.0
     others = np.delete(np.column_stack([det.x, det.y]), young, axis=0)
-    assert np.allclose(np.sort(others, axis=0), np.sort(np.column_stack([off.x, off.y]), axis=0))
+    before = np.column_stack([off.x, off.y])
+    assert np.array_equal(others[np.lexsort(others.T)], before[np.lexsort(before.T)])
 
 
 def test_pouring_parameter_table_matches_the_defaults():

@@ -324,8 +324,8 @@ class PouringParams:
             (self.orphan_drop >= 0 and math.isfinite(self.orphan_drop),
              "ORPHAN_DROP must be a non-negative number of metres, e.g. 1"),
             (self.top_depth >= 0, "TOP_DEPTH must not be negative"),
-            (self.low_top_depth >= 0 and math.isfinite(self.low_top_depth),
-             "LOW_TOP_DEPTH must be 0 (off) or a number of metres, e.g. 0.5"),
+            (self.low_top_depth == 0 or (0 < self.low_top_depth < self.min_height),
+             "LOW_TOP_DEPTH must be 0 (off) or a number of metres under MIN_HEIGHT, e.g. 0.5"),
             (self.saddle_rise > 0, "SADDLE_RISE must be a positive number of metres, e.g. 0.5"),
             (self.radius_tolerance > 0, "RADIUS_TOLERANCE must be positive, e.g. 0.35"),
             (0 <= self.min_border_angle < 180, "MIN_BORDER_ANGLE must be in 0-180 degrees, e.g. 60"),
@@ -1740,7 +1740,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
     Returns
     -------
     TreeDetection
-        With zero trees when no maximum reaches ``min_height`` (not an error).
+        With zero trees when no tree reaches ``min_height`` (not an error).
 
     Raises
     ------
@@ -1784,12 +1784,12 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         markers = blob_markers(chm, grid, params.marker_scale * scale.spacing, params.min_height)
     seg, top_rc, top_value, n_merged = pour(smoothed, params.min_height, params.min_prominence,
                                             params.merge_distance / cell, params.merge_prominence,
-                                            top_radius, mon.sub(0.1, 0.6), shape_merge=shape,
+                                            top_radius, mon.sub(0.1, 0.55), shape_merge=shape,
                                             markers=markers)
     n_markers = 0 if markers is None else len(markers[0])
     if params.low_top_depth > 0:
         seg, top_rc, top_value = _low_tops(chm, smoothed, seg, top_rc, top_value, params,
-                                           top_radius, shape, markers, cell)
+                                           top_radius, shape, markers, cell, mon.sub(0.55, 0.6))
     mon.check()
     if params.fragment_area > 0 and scale is not None and scale.valid and len(top_value) > 1:
         sp = scale.spacing / cell
@@ -1897,14 +1897,21 @@ def _near_max(chm, seg, rc, ids, radius, default):
     return out
 
 
-def _low_tops(chm, smoothed, seg, top_rc, top_value, params, top_radius, shape, markers, cell):
+def _low_tops(chm, smoothed, seg, top_rc, top_value, params, top_radius, shape, markers, cell,
+              progress=None):
     """Add the low crowns of a second pour from ``min_height - low_top_depth`` (see
     :class:`PouringParams`); returns ``seg, top_rc, top_value`` with the new tops appended."""
     from scipy import ndimage
 
     low = params.min_height - params.low_top_depth
+    with np.errstate(invalid="ignore"):
+        # the second pour can add a tree only where a cell outside every crown is both in its
+        # range and at least min_height high unsmoothed: most scenes have none
+        if not ((seg == 0) & (smoothed >= low) & (chm >= params.min_height)).any():
+            return seg, top_rc, top_value
     seg2, rc2, v2, _ = pour(smoothed, low, params.min_prominence, params.merge_distance / cell,
-                            params.merge_prominence, top_radius, shape_merge=shape, markers=markers)
+                            params.merge_prominence, top_radius, progress, shape_merge=shape,
+                            markers=markers)
     if not len(v2):
         return seg, top_rc, top_value
     r = np.clip(rc2[:, 0].astype(np.int64), 0, seg.shape[0] - 1)
