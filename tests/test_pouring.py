@@ -632,6 +632,19 @@ def test_algorithm_refuses_degrees_and_all_nodata(tmp_path, run_alg):
         run_alg("grove:pouringtrees", {"INPUT": empty, "OUTPUT_TREES": str(tmp_path / "t2.gpkg")})
 
 
+def test_a_low_top_depth_at_the_minimum_height_is_refused_by_name(tmp_path, run_alg):
+    from qgis.core import QgsProcessingException
+
+    chm, g = crowns_chm(TREES)
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    before = open(src, "rb").read()
+    out = tmp_path / "t.gpkg"
+    with pytest.raises(QgsProcessingException, match="LOW_TOP_DEPTH must be 0 .off. or a number of metres under MIN_HEIGHT"):
+        run_alg("grove:pouringtrees", {"INPUT": src, "MIN_HEIGHT": 3.5, "LOW_TOP_DEPTH": 3.5,
+                                       "OUTPUT_TREES": str(out)})
+    assert not out.exists() and open(src, "rb").read() == before
+
+
 def test_algorithm_cancel_writes_nothing(tmp_path, run_alg, cancelling_feedback):
     from qgis.core import QgsProcessingException
 
