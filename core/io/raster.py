@@ -368,8 +368,13 @@ def _open(path: str, band: int):
 
 def raster_info(path: str, band: int = 1) -> RasterInfo:
     """Size, georeferencing and nodata of one band of a raster file."""
-    gdal, _osr = _gdal()
     ds, b = _open(path, band)
+    return _info_of(ds, b, path, band)
+
+
+def _info_of(ds, b, path, band) -> RasterInfo:
+    """:class:`RasterInfo` of an open dataset's band (see :func:`raster_info`)."""
+    gdal, _osr = _gdal()
     gt = ds.GetGeoTransform(can_return_null=True)
     if gt is None:
         raise InputError(
@@ -424,7 +429,7 @@ def read_raster_window(path: str, band: int, window: Tuple[int, int, int, int],
     gdal, _osr = _gdal()
     ds, b = _open(path, band)
     col0, row0, w, h = (int(x) for x in window)
-    info = raster_info(path, band)
+    info = _info_of(ds, b, path, band)
     values = np.empty((h, w), dtype=info.value_dtype)
     valid = np.empty((h, w), dtype=bool)
     strip = max(1, _CHUNK // max(w, 1))

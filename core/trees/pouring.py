@@ -858,8 +858,7 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
         sp = first
         for _ in range(_BLOB_ITERATIONS):
             mon.check()
-            nb = sum(len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]),
-                                      blob_scale * sp, min_height)[0]) for t in tiles)
+            nb = _blob_count(tiles, cc, blob_scale * sp, min_height)
             new = math.sqrt(area / max(nb, 1))
             done = abs(new - sp) <= _BLOB_TOLERANCE * sp
             sp = new
@@ -891,6 +890,12 @@ def estimate_crown_scale(chm: np.ndarray, grid: GridSpec, min_height: float = 3.
     return CrownScale(spacing=float(spacing), probe_sigma=float(ladder[i]), n_maxima=int(n),
                       canopy_area=area, intercept=intercept, slope=slope,
                       first_spacing=first, lattice_spacing=float(lat_spacing))
+
+
+def _blob_count(tiles, cc, sigma, min_height):
+    """Number of :func:`blob_markers` at ``sigma`` (m) over the estimator's tiles of ``cc`` m cells."""
+    return sum(len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]), sigma,
+                                min_height)[0]) for t in tiles)
 
 
 def _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon):
@@ -941,14 +946,12 @@ def _wider_lattice(tiles, cc, spacing, min_height, blob_scale, lat, mon):
         yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
         disc = (xx * xx + yy * yy) <= r * r
         support = 0
-        nb = 0
         for t in tiles:
             with np.errstate(invalid="ignore"):
                 tall = t >= min_height
             support += int(np.count_nonzero(ndimage.binary_dilation(tall, structure=disc)
                                             & np.isfinite(t)))
-            nb += len(blob_markers(t, GridSpec(0.0, 0.0, cc, t.shape[1], t.shape[0]),
-                                   blob_scale * g.spacing, min_height)[0])
+        nb = _blob_count(tiles, cc, blob_scale * g.spacing, min_height)
         positions = support * cc * cc / (g.spacing * g.spacing)
         return positions > 0 and _LATTICE_BLOBS[0] <= nb / positions <= _LATTICE_BLOBS[1]
 
@@ -1901,8 +1904,6 @@ def _low_tops(chm, smoothed, seg, top_rc, top_value, params, top_radius, shape, 
               progress=None):
     """Add the low crowns of a second pour from ``min_height - low_top_depth`` (see
     :class:`PouringParams`); returns ``seg, top_rc, top_value`` with the new tops appended."""
-    from scipy import ndimage
-
     low = params.min_height - params.low_top_depth
     with np.errstate(invalid="ignore"):
         # the second pour can add a tree only where a cell outside every crown is both in its
@@ -1918,10 +1919,9 @@ def _low_tops(chm, smoothed, seg, top_rc, top_value, params, top_radius, shape, 
     c = np.clip(rc2[:, 1].astype(np.int64), 0, seg.shape[1] - 1)
     outside = seg[r, c] == 0
     part = np.where(seg == 0, seg2, 0)
-    raw = np.where(np.isfinite(chm), chm, -np.inf)
     n2 = len(v2)
-    high = ndimage.maximum(raw, part, np.arange(1, n2 + 1)) if part.any() else np.full(n2, -np.inf)
-    take = np.flatnonzero(outside & (np.asarray(high) >= params.min_height))
+    high = _label_max(np.where(np.isfinite(chm), chm, -np.inf), part, n2)
+    take = np.flatnonzero(outside & (high >= params.min_height))
     if not len(take):
         return seg, top_rc, top_value
     n = len(top_value)
