@@ -72,7 +72,8 @@ bench-accuracy: setup
 		&& $(PY) benchmarks/forest_family.py > benchmarks/out/accuracy_forests.md \
 		&& $(PY) benchmarks/independent_palms.py > benchmarks/out/accuracy_independent_palms.md \
 		&& $(PY) benchmarks/independent_orchards.py > benchmarks/out/accuracy_independent_orchards.md \
-		&& echo "benchmarks/out/accuracy_{trees,orchard,ground,forests,independent_palms,independent_orchards}.md written"
+		&& $(PY) benchmarks/independent_orchards.py --validation > benchmarks/out/accuracy_independent_orchards_val.md \
+		&& echo "benchmarks/out/accuracy_{trees,orchard,ground,forests,independent_palms,independent_orchards{,_val}}.md written"
 
 lint: setup
 	@cd $(ROOT) && $(PY) -m ruff check . && $(PY) scripts/check_imports.py

@@ -316,6 +316,9 @@ def add_orchard_parameters(alg):
     number(alg, "SIDE_STEP",
            alg.tr("Obstacle sides: height step to a neighbouring obstacle (m, with the refinement; 0 = off)"),
            0.1, minimum=0.0, advanced=True)
+    number(alg, "MIN_OBSTACLE_HEIGHT",
+           alg.tr("Low vegetation: minimum obstacle height (m, with the refinement; 0 = off)"),
+           0.55, minimum=0.0, advanced=True)
 
 
 def orchard_params_from(alg, parameters, context):
@@ -333,6 +336,8 @@ def orchard_params_from(alg, parameters, context):
         flatten=alg.parameterAsBool(parameters, "FLATTEN", context) if refine else None,
         neighbourhood=alg.parameterAsDouble(parameters, "NEIGHBOURHOOD", context) if refine else None,
         **({"side_step": alg.parameterAsDouble(parameters, "SIDE_STEP", context)} if refine else {}),
+        min_obstacle_height=(alg.parameterAsDouble(parameters, "MIN_OBSTACLE_HEIGHT", context)
+                             if refine else None),
         ground_method=ground_method(alg, parameters, context), **num)
 
 

@@ -133,21 +133,10 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
         cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15))
         crs = cloud.crs
         units = self.units_of(crs, feedback)
-        terrain = None
-        if terrain_layer is not None:
-            # the model's grid is snapped to the resolution: its edge cells' centres can lie up to
-            # half a cell outside the header's box
-            pad = 2.0 * params.resolution / units.horizontal
-            values, gt = io.read_raster_over(terrain_layer.source(), x0 - pad, y0 - pad, x1 + pad,
-                                             y1 + pad)
-            if values.size == 0:
-                raise core.InputError(self.tr(
-                    "The terrain model {0} does not cover the point cloud. Check that both are in the "
-                    "same CRS and area.").format(terrain_layer.source()))
-            terrain = (values, gt)
-            feedback.pushInfo(self.tr("Heights above the terrain model {0} ({1} x {2} cells).").format(
-                terrain_layer.source(), values.shape[1], values.shape[0]))
+        terrain = None if terrain_layer is None else terrain_layer.source()
         model = trees.canopy_height_cloud(cloud, params, progress=mon.sub(0.15, 0.9), terrain=terrain)
+        if terrain is not None:
+            feedback.pushInfo(self.tr("Heights above the terrain model {0}.").format(terrain))
         del cloud
         feedback.pushInfo(self.tr(
             "{0} x {1} cells at {2:g} m; {3} ground points; {4} empty DSM cells filled.").format(

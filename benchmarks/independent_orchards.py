@@ -15,14 +15,20 @@ tops), slopes, relief and a headland track, 600-3000 points/m².  Its 15 scenes
 
 Scored on the truth's 5 cm grid: a cell is an obstacle when any 1 cm part of it lies in a
 plant, trunk, post or stake (weeds and grass are driveable), over the cells with points;
-min(P, R) at the threshold that maximises it, and P / R at the paper's 0.4013.  Usage::
+min(P, R) at the threshold that maximises it, and P / R at the paper's 0.4013.
 
-    .venv/bin/python benchmarks/independent_orchards.py [--names s01,s02]
+``--validation`` runs the same 15 configurations with their seeds plus 1000, written to
+``benchmarks/out/independent_orchards_val/``: the 15 scenes above were looked at while the
+low-vegetation rule (``OrchardMapParams.min_obstacle_height``) was chosen, these were not
+(docs/accuracy.md).  Usage::
+
+    .venv/bin/python benchmarks/independent_orchards.py [--names s01,s02] [--validation]
 """
 
 import argparse
 import os
 import sys
+from dataclasses import replace
 
 import numpy as np
 
@@ -33,6 +39,8 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 sys.path.insert(0, os.path.dirname(ROOT))                  # the plugins folder: `import grove`
 
 OUT = os.path.join(HERE, "out", "independent_orchards")
+OUT_VALIDATION = os.path.join(HERE, "out", "independent_orchards_val")
+VALIDATION_SEED_OFFSET = 1000
 PAPER_T = 0.4013
 CELL = 0.05
 
@@ -75,13 +83,13 @@ def _score(values, n, obstacle):
                 p40=tp4 / max(int(pred.sum()), 1), r40=tp4 / max(int(y.sum()), 1))
 
 
-def run_scene(p):
+def run_scene(p, out=OUT):
     import laspy
     from grove.core.occupancy import OrchardMapParams, orchard_map
     from orchardgen import generate
     from paper_recipe import official_offground
 
-    d = os.path.join(OUT, p.name)
+    d = os.path.join(out, p.name)
     if not os.path.exists(os.path.join(d, "truth.npz")):
         generate(p, d)
     las = laspy.read(os.path.join(d, "scene.las"))
@@ -113,15 +121,21 @@ def main(argv=None):
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--names", default="", help="comma separated name prefixes (default: all)")
+    ap.add_argument("--validation", action="store_true",
+                    help="the same configurations with new seeds (seed + 1000)")
     a = ap.parse_args(argv)
+    scenes, out = SCENES, OUT
+    if a.validation:
+        scenes = [replace(p, seed=p.seed + VALIDATION_SEED_OFFSET) for p in SCENES]
+        out = OUT_VALIDATION
     want = [s for s in a.names.split(",") if s]
     print("| scene | Grove min(P, R) | threshold | P / R at 0.4013 | paper recipe min(P, R) | "
           "paper P / R at 0.4013 |\n|---|---|---|---|---|---|")
     g_all, p_all = [], []
-    for p in SCENES:
+    for p in scenes:
         if want and not any(p.name.startswith(w) for w in want):
             continue
-        g, pr = run_scene(p)
+        g, pr = run_scene(p, out)
         g_all.append(g["best"])
         p_all.append(pr["best"])
         print(f"| {p.name} | {g['best']:.3f} | {g['t']:.3f} | {g['p40']:.3f} / {g['r40']:.3f} | "

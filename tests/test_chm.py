@@ -285,6 +285,30 @@ def test_heights_above_a_given_terrain_model(tmp_path):
                                  terrain=(values, (gt[0], gt[1], 0.1, gt[3], 0.0, gt[5])))
 
 
+def test_cloud_terrain_from_a_raster_path_equals_its_window_and_refuses_one_elsewhere(tmp_path):
+    """canopy_height_cloud reads the terrain raster's window itself; a raster off the cloud is refused."""
+    from grove.core import trees
+    from grove.core.io import read_raster
+
+    xyz, cls = scene(n=20000)
+    cls[:] = 1
+    cloud = core.read_cloud(write_las(tmp_path / "in.laz", xyz, cls))
+    path = _plane_raster(tmp_path / "dtm.tif")
+    params = core.CanopyHeightParams(resolution=0.5)
+    by_path = trees.canopy_height_cloud(cloud, params, terrain=path)
+    values, gt, _wkt = read_raster(path)
+    by_array = trees.canopy_height_cloud(cloud, params, terrain=(values, gt))
+    assert by_path.grid == by_array.grid
+    np.testing.assert_array_equal(by_path.chm, by_array.chm)
+    assert np.isfinite(by_path.chm).sum() > 0.5 * by_path.chm.size
+    off = tmp_path / "off.tif"
+    from grove.core.io.raster import GridSpec, write_height_raster
+    write_height_raster(str(off), np.zeros((10, 10)), GridSpec(X0 + 5000.0, Y0 + 10.0, 1.0, 10, 10),
+                        None)
+    with pytest.raises(core.InputError, match="does not cover the point cloud"):
+        trees.canopy_height_cloud(cloud, params, terrain=str(off))
+
+
 def test_algorithm_measures_from_a_terrain_raster_and_refuses_another_crs(tmp_path, run_alg):
     from grove.core.io import read_raster
     from qgis.core import QgsProcessingException

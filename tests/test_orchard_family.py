@@ -196,7 +196,9 @@ def test_fine_cloth_over_heights_on_rolling_ground():
     Over the elevations the fine cloth starts as one flat sheet at the lowest kept
     point, bridges the hollows and cuts the crests: measured min(P, R) 0.770 at the
     best threshold. Over the heights above the band's ground (the default,
-    ``flatten``) it meets a flat cloud: 0.985.
+    ``flatten``) it meets a flat cloud: 0.985. (The low-vegetation rule, measured
+    off for the flat cloth here, gives back much of it there: 0.962, since the
+    ground it calls obstacles lies low above the band's ground.)
     """
     p = synthetic.orchard_family_member("rolling", 2, density=600)
     assert 4 <= p.terrain_relief <= 12 and p.slope <= 8
@@ -206,7 +208,9 @@ def test_fine_cloth_over_heights_on_rolling_ground():
     assert core.OrchardMapParams().flatten_used and not core.OrchardMapParams(refine=False).flatten_used
     score = {}
     for flatten in (True, False):
-        res = core.orchard_map(xyz, origin, core.OrchardMapParams(flatten=flatten), keep_heights=True)
+        params = core.OrchardMapParams(flatten=flatten,
+                                       **({} if flatten else {"min_obstacle_height": 0.0}))
+        res = core.orchard_map(xyz, origin, params, keep_heights=True)
         best = occupancy_best_threshold(res.map.mean(), s.truth.bush_cells(res.map.grid, "touched"))
         score[flatten] = min(best["precision"], best["recall"])
         if flatten:
@@ -225,3 +229,60 @@ def test_fine_cloth_over_heights_on_rolling_ground():
     assert g.sum() > 1000
     err = np.abs(res.height[g] - s.truth.height_above_ground(s.xyz[g]))
     assert np.median(err) < 0.05 and np.percentile(err, 95) < 0.12
+
+
+def _weeds_bush_post(seed=5):
+    """12 x 8 m at 1500 points/m²: rough weeds 0-0.45 m over x 1-5 m (75 % cover), a 0.95 m dome
+    bush (radius 0.8 m) at (8.5, 4), a 0.1 m post 1.5 m tall at (10.5, 2), bare ground elsewhere."""
+    rng = np.random.default_rng(seed)
+    n = 12 * 8 * 1500
+    xy = rng.uniform([0, 0], [12, 8], (n, 2))
+    z = np.zeros(n)
+    weeds = (xy[:, 0] > 1) & (xy[:, 0] < 5) & (rng.random(n) < 0.75)
+    z[weeds] = rng.uniform(0.0, 0.45, int(weeds.sum()))
+    r = np.hypot(xy[:, 0] - 8.5, xy[:, 1] - 4.0)
+    bush = r < 0.8
+    z[bush] = 0.9 * np.sqrt(1 - (r[bush] / 0.8) ** 2) + 0.05
+    post = (np.abs(xy[:, 0] - 10.5) < 0.05) & (np.abs(xy[:, 1] - 2.0) < 0.05)
+    z[post] = rng.uniform(0, 1.5, int(post.sum()))
+    z += 0.01 * rng.standard_normal(n)
+    return np.column_stack([xy, z])
+
+
+def test_low_vegetation_is_driveable_and_bushes_rims_and_posts_stay_obstacles():
+    """MIN_OBSTACLE_HEIGHT: weeds under 0.55 m read driveable; the bush, its rim and a post do not.
+
+    Measured: with the rule off (the method's), 33 % of the weed cells have E > 0.5 and their
+    median E is 0.18; with the default (0.55 m within 0.4 m) none and 0.0003. The bush's cells
+    within 0.6 m (median 0.986), its rim 0.6-0.75 m out (99 % above 0.5) and the post (0.80)
+    are the same either way.
+    """
+    origin = np.array([500000.0, 4000000.0, 100.0])
+    xyz = _weeds_bush_post()
+    out = {}
+    for h in (None, 0.0):
+        m = core.orchard_map(xyz, origin, core.OrchardMapParams(min_obstacle_height=h)).map
+        e, g = m.mean(), m.grid
+        rows, cols = np.mgrid[0:g.height, 0:g.width]
+        cx = g.xmin - origin[0] + (cols + 0.5) * g.cell
+        cy = g.ymax - origin[1] - (rows + 0.5) * g.cell
+        rc = np.hypot(cx - 8.5, cy - 4.0)
+        weeds = (cx > 1.5) & (cx < 4.5) & (cy > 0.5) & (cy < 7.5)
+        out[h] = dict(weeds=np.nanmean(e[weeds] > 0.5), bush=np.nanmedian(e[rc < 0.6]),
+                      rim=np.nanmean(e[(rc > 0.6) & (rc < 0.75)] > 0.5),
+                      post=np.nanmax(e[(np.abs(cx - 10.5) < 0.05) & (np.abs(cy - 2.0) < 0.05)]))
+    assert out[0.0]["weeds"] > 0.2 and out[None]["weeds"] == 0.0
+    for h in out:
+        assert out[h]["bush"] > 0.95 and out[h]["rim"] > 0.95 and out[h]["post"] > 0.7
+
+
+def test_low_vegetation_parameters():
+    assert core.OrchardMapParams().min_obstacle_height_used == 0.55
+    assert core.OrchardMapParams(refine=False).min_obstacle_height_used == 0.0
+    assert core.OrchardMapParams(refine=False, min_obstacle_height=0.3).min_obstacle_height_used == 0.3
+    with pytest.raises(core.InputError, match="minimum obstacle height must be 0 m"):
+        core.OrchardMapParams(min_obstacle_height=-0.1)
+    with pytest.raises(core.InputError, match="below the maximum height of 6 m"):
+        core.OrchardMapParams(min_obstacle_height=6.0)
+    with pytest.raises(core.InputError, match="obstacle radius"):
+        core.OrchardMapParams(obstacle_radius=float("nan"))

@@ -222,6 +222,7 @@ BAD = [
     ("cell zero", {"CELL_SIZE": 0}, "cell size must be greater than 0"),
     ("cell tiny", {"CELL_SIZE": 1e-5}, "cells at"),
     ("max below min", {"MAX_HEIGHT": -1}, "must be above the lower bound"),
+    ("obstacle height", {"MIN_OBSTACLE_HEIGHT": 7}, "below the maximum height of 6 m"),
     ("alpha", {"PRIOR": 2, "ALPHA": -1, "BETA": 1}, "alpha must be greater than 0"),
     ("thresholds", {"FREE_THRESH": 0.9, "OCCUPIED_THRESH": 0.5}, "free threshold"),
     ("yaml folder", {"OUTPUT_ROS": "@missing"}, "does not exist"),

@@ -299,6 +299,13 @@ class PointCloud:
         return crs_of_header(self._las.header)
 
     @property
+    def bounds(self):
+        """``(mins, maxs)``: the header's box, two ndarrays of 3 floats in the CRS's units."""
+        hdr = self._las.header
+        return (np.asarray(hdr.mins, dtype=np.float64).copy(),
+                np.asarray(hdr.maxs, dtype=np.float64).copy())
+
+    @property
     def units(self) -> Units:
         """Metres per unit of the cloud's CRS (:class:`~grove.core.io.crs.Units`).
 

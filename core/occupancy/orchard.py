@@ -85,6 +85,9 @@ def _cloth_pass(xyz: np.ndarray, csf, mon, smoothed: bool = False, bounds=None, 
     return h_plain, h_smooth, cloth.surface(), smooth.surface()
 
 
+#: ``OrchardMapParams.min_obstacle_height`` with the refinement (m)
+_MIN_OBSTACLE_HEIGHT = 0.55
+
 #: planes tilted less than this (rise over run, 2 %) are not removed: the cloths
 #: follow such slopes, and nearly flat sites give exactly the method's cloths
 _DETREND_MIN_SLOPE = 0.02
@@ -269,6 +272,44 @@ def _obstacle_sides(flat: np.ndarray, inside: np.ndarray, height: np.ndarray,
     return out
 
 
+def _low_vegetation(flat: np.ndarray, inside: np.ndarray, height: np.ndarray, grid,
+                    min_height: float, radius: float) -> np.ndarray:
+    """Points whose map cell has no point ``min_height`` high within ``radius`` (low vegetation).
+
+    Parameters
+    ----------
+    flat : ndarray of int, shape (N,)
+        Flat cell index of every kept point.
+    inside : ndarray of bool, shape (N,)
+        Points inside the grid.
+    height : ndarray of float32, shape (N,)
+        Heights above the band's ground (m).
+    grid : GridSpec
+        The map's grid (``radius`` is rounded to whole cells).
+    min_height, radius : float
+        m.
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+        True for the inside points of cells whose highest point within
+        ``radius`` (a square of ``2 round(radius / cell) + 1`` cells) lies
+        under ``min_height``: they are ground whatever the cloths said.
+    """
+    from scipy import ndimage
+
+    top = _cell_tops(flat, inside, height, grid.width * grid.height).reshape(grid.height, grid.width)
+    k = 2 * int(round(radius / float(grid.cell))) + 1
+    if k > 1:
+        top = ndimage.maximum_filter(top, size=k, mode="nearest")
+    low = (top < np.float32(min_height)).ravel()
+    del top
+    out = np.zeros(flat.size, dtype=bool)
+    idx = np.flatnonzero(inside)
+    out[idx] = low[flat[idx]]
+    return out
+
+
 def _remove_plane(pts: np.ndarray, a: float, b: float) -> None:
     """``pts[:, 2] -= a x + b y`` in place, in blocks (no full-size temporaries)."""
     n = pts.shape[0]
@@ -419,6 +460,30 @@ class OrchardMapParams:
         the edges): the worst case of the eight members rose from 0.777 /
         0.770 / 0.792 / 0.794 / 0.806 (400-3000 points/m^2, rolling ground)
         to 0.911 / 0.923 / 0.948 / 0.950 / 0.954 (docs/accuracy.md).
+    min_obstacle_height : float or None
+        Low vegetation is driveable: a kept point counts as off-ground only
+        when some point within ``obstacle_radius`` of its map cell (a square
+        of cells) stands this high or more above the band's ground (step
+        1), m; 0 is the method's rule (every point ``fine_threshold`` above
+        the fine cloth is an obstacle).  ``None`` (default) is 0.55 with
+        ``refine`` and 0 without.  Grass and weeds lower than this that the
+        fine cloth does not settle on (rough stands it bridges under, smooth
+        ones it cuts through) otherwise read as obstacles across whole
+        alleys; a bush, a trunk or a post reaches above the height within
+        the radius of each of its cells, so its rims and sparse parts stay
+        obstacles.  Chosen with ``obstacle_radius`` by the worst case over
+        the orchard family's tuning seeds (0-3, 105-107) and the 15 scenes
+        of an independent generator (weeds 0.35-0.8 m, bushes from 0.65 m);
+        a radius of 0.1-0.2 m gained more there but cost see-through bushes
+        on the family by up to 0.056.  Validation (family seeds 108-110,
+        the independent scenes with new seeds): the independent worst case
+        rose from 0.672 to 0.713 (median 0.940 to 0.947), the family's
+        worst at 400 points/m^2 from 0.945 to 0.948, no scene fell
+        (docs/accuracy.md).  Obstacles lower than this everywhere within the
+        radius (stones, low stakes, seedlings) become driveable: set 0 where
+        they matter.
+    obstacle_radius : float
+        See ``min_obstacle_height``, m (0.4).
     """
 
     coarse_scene: int = 1
@@ -446,6 +511,8 @@ class OrchardMapParams:
     detrend: Optional[bool] = None
     neighbourhood: Optional[float] = None
     flatten: Optional[bool] = None
+    min_obstacle_height: Optional[float] = None
+    obstacle_radius: float = 0.4
 
     @property
     def flatten_used(self) -> bool:
@@ -463,6 +530,13 @@ class OrchardMapParams:
         if self.neighbourhood is None:
             return 3.0 if self.refine else 0.0
         return float(self.neighbourhood)
+
+    @property
+    def min_obstacle_height_used(self) -> float:
+        """The low-vegetation height (``min_obstacle_height``, or 0.55 / 0 m with / without ``refine``)."""
+        if self.min_obstacle_height is None:
+            return _MIN_OBSTACLE_HEIGHT if self.refine else 0.0
+        return float(self.min_obstacle_height)
 
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
@@ -499,6 +573,13 @@ class OrchardMapParams:
             _check_alpha_beta(self.alpha, self.beta)
         if self.neighbourhood is not None:
             _check_strength(self.neighbourhood)
+        h = self.min_obstacle_height
+        if h is not None and not (math.isfinite(h) and 0 <= h < self.max_height):
+            raise InputError(
+                f"The minimum obstacle height must be 0 m (off) or more and below the maximum "
+                f"height of {self.max_height:g} m (got {h}); the default is 0.55 m.")
+        if not (math.isfinite(self.obstacle_radius) and self.obstacle_radius >= 0):
+            raise InputError(f"The obstacle radius must be 0 m or more (got {self.obstacle_radius}).")
 
 
 @dataclass(frozen=True)
@@ -691,12 +772,13 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         kept_pts = kern.take_rows(pts, keep_use, 2 * threads()) if kern is not None else pts[keep_use]
     del pts
     sides = params.refine and params.side_step > 0
-    h_kept = h_coarse[keep_use] if (sides or params.flatten_used) else None
+    low_veg = params.min_obstacle_height_used
+    h_kept = h_coarse[keep_use] if (sides or low_veg > 0 or params.flatten_used) else None
     if params.flatten_used:
         # the fine cloth over the heights above the ground under the band: a flat cloud on any terrain
         kept_pts[:, 2] = h_kept
-    if not sides:
-        h_kept = None
+    if not (sides or (low_veg > 0 and not params.flatten_used)):
+        h_kept = None     # with the flattened cloud, kept_pts' heights are h_kept
     if not keep_heights:
         del h_coarse
     kb = bbox(kept_pts)
@@ -751,7 +833,6 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     if sides:
         ground_kept &= ~_obstacle_sides(flat, inside, h_kept, h_fine, ground_kept, grid,
                                         params.side_step, params.side_height, params.side_climb)
-        del h_kept
         if not keep_heights:
             h_fine = None
     if params.refine and params.column_gap > 0:
@@ -759,6 +840,11 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                                  params.column_gap)
         ground_kept &= ~under
         del under
+    if low_veg > 0:
+        mon.check()
+        ground_kept |= _low_vegetation(flat, inside, kept_pts[:, 2] if params.flatten_used else h_kept,
+                                       grid, low_veg, params.obstacle_radius)
+    h_kept = None
     counter.add_cells(flat, inside, ~ground_kept)
     del flat, inside
     mon.report(1.0)

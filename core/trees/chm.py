@@ -43,6 +43,7 @@ writes them with the nodata value :data:`HEIGHT_NODATA`.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, replace
 from typing import Optional, Tuple
 
@@ -51,7 +52,7 @@ import numpy as np
 from ..errors import CancelledError, InputError
 from ..io.crs import Units
 from ..io.las import PointCloud
-from ..io.raster import DEFAULT_GRID_BUDGET, GridSpec, snapped_grid
+from ..io.raster import DEFAULT_GRID_BUDGET, GridSpec, read_raster_over, snapped_grid
 from ..progress import as_monitor, run_polled
 
 __all__ = [
@@ -824,12 +825,26 @@ def terrain_on(model: CanopyHeightModel, xyz: np.ndarray, ground: np.ndarray,
     return out
 
 
+def _terrain_over(path: str, cloud: PointCloud, pad: float):
+    """``(values, geotransform)`` of a terrain raster over the cloud's box plus ``pad`` (CRS units)."""
+    (x0, y0, _z0), (x1, y1, _z1) = cloud.bounds
+    values, gt = read_raster_over(path, x0 - pad, y0 - pad, x1 + pad, y1 + pad)
+    if values.size == 0:
+        raise InputError(
+            f"The terrain model {path} does not cover the point cloud. Check that both are in the "
+            "same CRS and area.")
+    return values, gt
+
+
 def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHeightParams(),
                         progress=None, is_cancelled=None, terrain=None) -> CanopyHeightModel:
     """:func:`canopy_height_model` of a whole cloud, in the units of its CRS.
 
     ``terrain`` (values, geotransform), as in :func:`canopy_height_model`,
-    is in the cloud's CRS and height unit.
+    is in the cloud's CRS and height unit; or the path of a terrain raster
+    in that CRS, of which the window over the cloud's box (with two model
+    cells to spare: the model's edge cells' centres can lie up to half a
+    cell outside the box) is read (:func:`~grove.core.io.read_raster_over`).
 
     Withheld points are left out like the excluded classes.  The model is
     computed in metres (a cloud in feet is converted on the way in) and
@@ -838,9 +853,12 @@ def canopy_height_cloud(cloud: PointCloud, params: CanopyHeightParams = CanopyHe
     Raises
     ------
     InputError
-        As :func:`canopy_height_model`, and for a geographic CRS.
+        As :func:`canopy_height_model`, for a geographic CRS, and for a
+        terrain raster that does not cover the cloud.
     """
     units = cloud.units
+    if isinstance(terrain, (str, os.PathLike)):
+        terrain = _terrain_over(os.fspath(terrain), cloud, 2.0 * params.resolution / units.horizontal)
     cls = cloud.classification
     withheld = cloud.withheld
     if withheld.any():
