@@ -289,7 +289,8 @@ orchardmap: >-
   dropped: the robot drives under them.</dd><dt>Fine cloth resolution (m, default 0.5)</dt><dd>Follows
   the terrain between the rows closely.</dd><dt>Fine classification threshold (m, default 0.2)</dt><dd>Points
   higher than this above the fine cloth are off-ground: the smallest obstacle height that matters
-  for the robot. Grass taller than this counts as obstacle.</dd><dt>Cell size (m, default 0.05)</dt><dd>Map
+  for the robot. Grass taller than this counts as obstacle (with the refinement, only where something
+  within 0.4 m reaches the minimum obstacle height, below).</dd><dt>Cell size (m, default 0.05)</dt><dd>Map
   resolution; see grove:occupancygrid.</dd><dt>Prior (default: data-driven)</dt><dd>As in grove:occupancygrid.</dd><dt>Alpha,
   Beta (advanced, manual prior, default 1)</dt><dd>The prior's pseudo-counts of off-ground and ground
   points, as in grove:occupancygrid.</dd><dt>Grove refinement (advanced, default on)</dt><dd>The fine
@@ -339,7 +340,18 @@ orchardmap: >-
   climb, are left alone. On the orchard family's validation scenes (docs/accuracy.md) it lifts the
   worst member, low bushes in tall grass, by 0.018-0.025 in min(precision, recall) at every density
   (1500 points/m&sup2;: 0.882 to 0.907); at each scene's best threshold no member's worst case falls
-  by more than 0.002.</dd><dt>ROS free / occupied
+  by more than 0.002.</dd><dt>Low vegetation: minimum obstacle height (MIN_OBSTACLE_HEIGHT; m, with
+  the refinement, advanced, default 0.55, 0 = off)</dt><dd>Grass and weeds are driveable: a point
+  counts as an obstacle only where some point within 0.4 m of its map cell stands this high or more
+  above the ground under the height band. Rough weeds that the fine cloth bridges under, and smooth
+  ones it cuts through, otherwise read as obstacles across whole alleys; a bush, a trunk or a post
+  reaches above this height within 0.4 m of each of its cells, so its rims and see-through parts stay
+  obstacles. Chosen by the worst case on the orchard family's tuning seeds and on 15 scenes of an
+  independent generator (weeds 0.35-0.8 m tall, bushes from 0.65 m); validated on scenes neither was
+  chosen on: the independent generator's worst scene rose from min(precision, recall) 0.672 to 0.713
+  (median 0.940 to 0.947) and no scene of the family fell (docs/accuracy.md). Obstacles lower than
+  this everywhere within 0.4 m (stones, low stakes, seedlings) become driveable: set 0 where they
+  matter. Weeds taller than this remain obstacles.</dd><dt>ROS free / occupied
   thresholds (FREE_THRESH, OCCUPIED_THRESH; advanced, defaults 0.196 / 0.65)</dt><dd>For the ROS map,
   as in grove:occupancygrid.</dd></dl><h3>Outputs</h3><ul><li><b>Occupancy map</b>: float32 GeoTIFF,
   band 1 = posterior mean E (0 driveable to 1 obstacle), nodata where no point fell, in the input's
@@ -350,7 +362,8 @@ orchardmap: >-
   map</b> (optional): map_server YAML + PGM, as in grove:occupancygrid.</li><li>Numbers: KEPT_COUNT,
   REMOVED_COUNT (height filter), GROUND_COUNT, OFFGROUND_COUNT (fine pass), ALPHA_USED, BETA_USED,
   COVERAGE, CELLS.</li></ul><p>Caveats: photogrammetry sees no ground under dense bushes; those cells
-  are decided by the bush points above them. Tall grass is an obstacle above the fine threshold. Bushes
+  are decided by the bush points above them. Grass and weeds taller than the minimum obstacle height
+  (0.55 m) are obstacles. Bushes
   of about 1 m or less standing in grass of 0.3 m or more are the hardest case: both cloths rest on the
   grass, the bush stands only 0.35-0.65 m above them, and parts of it can read as free (the side
   rule gives back most of their rims, not the grass tops the plain cloth's vote calls obstacles). The
@@ -791,7 +804,8 @@ orchardmaptiles: >-
   the data-driven prior is that of the whole area.</dd><dt>Grove refinement (advanced, default on), Remove
   the site's mean tilt (DETREND; advanced, default on), Fine cloth over the heights above the band's
   ground (FLATTEN; advanced, default on), Neighbourhood prior strength (NEIGHBOURHOOD;
-  points, advanced, default 3), Obstacle sides (SIDE_STEP; m, advanced, default 0.1)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
+  points, advanced, default 3), Obstacle sides (SIDE_STEP; m, advanced, default 0.1), Low vegetation:
+  minimum obstacle height (MIN_OBSTACLE_HEIGHT; m, advanced, default 0.55)</dt><dd>As in grove:orchardmap. The tilt is that of each tile with its
   buffer; the neighbourhood of a cell on a tile's edge includes the neighbouring tile's cells.</dd><dt>Tile size (TILE_SIZE; m, default 0 = automatic)</dt><dd>Snapped to a
   multiple of the cell size and of both cloth resolutions, so that the tiles' maps lie on one grid.
   0 chooses the largest tile whose buffered points and cells need about 2 GiB of memory; a tile size
