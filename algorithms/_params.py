@@ -316,9 +316,11 @@ def add_orchard_parameters(alg):
     number(alg, "SIDE_STEP",
            alg.tr("Obstacle sides: height step to a neighbouring obstacle (m, with the refinement; 0 = off)"),
            0.1, minimum=0.0, advanced=True)
+    from ..core import occupancy
+
     number(alg, "MIN_OBSTACLE_HEIGHT",
            alg.tr("Low vegetation: minimum obstacle height (m, with the refinement; 0 = off)"),
-           0.55, minimum=0.0, advanced=True)
+           occupancy.OrchardMapParams().min_obstacle_height_used, minimum=0.0, advanced=True)
 
 
 def orchard_params_from(alg, parameters, context):

@@ -60,6 +60,9 @@ MESSAGES = {
                        "reprojection --filters.reprojection.out_srs=EPSG:32632') or 'las2las'."),
     "unknown_unit": ("The {what}'s CRS has the unit '{unit}', which Grove cannot convert to "
                      "metres. Reproject it to a CRS in metres or feet first."),
+    # rasters
+    "terrain_not_covering": ("The terrain model {path} does not cover the point cloud. Check that "
+                             "both are in the same CRS and area."),
     # parameters
     "positive": "{name} must be a positive number, e.g. {example}.",
     "non_negative": "{name} must be 0 or more, e.g. {example}.",

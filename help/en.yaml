@@ -349,7 +349,7 @@ orchardmap: >-
   obstacles. Chosen by the worst case on the orchard family's tuning seeds and on 15 scenes of an
   independent generator (weeds 0.35-0.8 m tall, bushes from 0.65 m); validated on scenes neither was
   chosen on: the independent generator's worst scene rose from min(precision, recall) 0.672 to 0.713
-  (median 0.940 to 0.947) and no scene of the family fell (docs/accuracy.md). Obstacles lower than
+  (median 0.940 to 0.947) and no scene of the family fell by more than 0.002 (docs/accuracy.md). Obstacles lower than
   this everywhere within 0.4 m (stones, low stakes, seedlings) become driveable: set 0 where they
   matter. Weeds taller than this remain obstacles.</dd><dt>ROS free / occupied
   thresholds (FREE_THRESH, OCCUPIED_THRESH; advanced, defaults 0.196 / 0.65)</dt><dd>For the ROS map,

@@ -55,7 +55,7 @@ NOT_EXERCISED = {
 #: the codes exercised (the keys of ``_cases``)
 EXERCISED = ("missing_file", "not_las", "damaged_cloud", "empty_cloud",
              "output_suffix", "output_is_input", "missing_folder", "all_noise", "geographic_crs",
-             "class_list_item", "class_range", "too_few_classes")
+             "class_list_item", "class_range", "too_few_classes", "terrain_not_covering")
 
 
 def _cloud(path, crs=True, classes=None, n=400, geographic=False):
@@ -110,7 +110,20 @@ def _cases(d):
                                                "OUTPUT_CHM": str(d / "chm.tif")}),
         "too_few_classes": ("grove:trainmultiscale", {"INPUT": good, "CLASSES": "2",
                                                       "OUTPUT_MODEL": str(d / "m.json")}),
+        "terrain_not_covering": ("grove:canopyheight", {"INPUT": good, "TERRAIN": _far_terrain(d),
+                                                        "OUTPUT_CHM": str(d / "chm.tif")}),
     }
+
+
+def _far_terrain(d):
+    """A terrain raster in the clouds' CRS (EPSG:32632), 5 km east of them."""
+    from grove.core.io.raster import GridSpec, write_height_raster
+    from osgeo import osr
+
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(32632)
+    return write_height_raster(str(d / "far_dtm.tif"), np.zeros((10, 10)),
+                               GridSpec(505000.0, 5400010.0, 1.0, 10, 10), srs.ExportToWkt())
 
 
 def _german():

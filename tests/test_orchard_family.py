@@ -276,13 +276,51 @@ def test_low_vegetation_is_driveable_and_bushes_rims_and_posts_stay_obstacles():
         assert out[h]["bush"] > 0.95 and out[h]["rim"] > 0.95 and out[h]["post"] > 0.7
 
 
+def test_low_vegetation_rule_equals_a_brute_force_count_and_works_without_flatten():
+    """_low_vegetation against a per-point loop; with FLATTEN off the rule still clears the weeds."""
+    from grove.core.occupancy.orchard import _low_vegetation
+    from grove.core.io.raster import GridSpec
+
+    rng = np.random.default_rng(3)
+    g = GridSpec(0.0, 2.0, 0.1, 20, 20)
+    n = 3000
+    flat = rng.integers(0, g.width * g.height, n).astype(np.int32)
+    inside = rng.random(n) > 0.05
+    height = rng.uniform(0, 0.54, n).astype(np.float32)
+    height[rng.random(n) < 0.004] = 0.9                  # a few tall points: about half the cells reach one
+    height[rng.random(n) < 0.01] = 0.55                  # exactly the height counts as tall
+    height[rng.random(n) < 0.01] = np.nan
+    got = _low_vegetation(flat, inside, height, g, 0.55, 0.2)
+    rows, cols = np.divmod(flat, g.width)
+    tall = inside & (height >= 0.55)
+    want = np.zeros(n, bool)
+    for i in np.flatnonzero(inside):
+        near = tall & (np.abs(rows - rows[i]) <= 2) & (np.abs(cols - cols[i]) <= 2)
+        want[i] = not near.any()
+    np.testing.assert_array_equal(got, want)
+    assert 0.1 < got.mean() < 0.9 and not got[~inside].any()
+    origin = np.array([500000.0, 4000000.0, 100.0])
+    xyz = _weeds_bush_post()
+    for flatten in (False, True):
+        m = core.orchard_map(xyz, origin, core.OrchardMapParams(flatten=flatten)).map
+        e, gr = m.mean(), m.grid
+        cx = gr.xmin - origin[0] + (np.arange(gr.width) + 0.5) * gr.cell
+        weeds = (cx > 1.5) & (cx < 4.5)
+        assert np.nanmean(e[5:-5, weeds] > 0.5) == 0.0
+
+
 def test_low_vegetation_parameters():
     assert core.OrchardMapParams().min_obstacle_height_used == 0.55
     assert core.OrchardMapParams(refine=False).min_obstacle_height_used == 0.0
     assert core.OrchardMapParams(refine=False, min_obstacle_height=0.3).min_obstacle_height_used == 0.3
     with pytest.raises(core.InputError, match="minimum obstacle height must be 0 m"):
         core.OrchardMapParams(min_obstacle_height=-0.1)
-    with pytest.raises(core.InputError, match="below the maximum height of 6 m"):
+    with pytest.raises(core.InputError, match="below MAX_HEIGHT, or to 0"):
         core.OrchardMapParams(min_obstacle_height=6.0)
-    with pytest.raises(core.InputError, match="obstacle radius"):
+    # the default height too: a band lower than it would make every point ground
+    with pytest.raises(core.InputError, match=r"\(0.55 m\) must lie below the maximum height \(0.5 m\)"):
+        core.OrchardMapParams(max_height=0.5)
+    assert core.OrchardMapParams(max_height=0.5, min_obstacle_height=0).min_obstacle_height_used == 0
+    assert core.OrchardMapParams(max_height=0.5, refine=False).max_height == 0.5
+    with pytest.raises(core.InputError, match="obstacle radius.*default is 0.4 m"):
         core.OrchardMapParams(obstacle_radius=float("nan"))

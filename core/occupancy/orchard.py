@@ -298,15 +298,24 @@ def _low_vegetation(flat: np.ndarray, inside: np.ndarray, height: np.ndarray, gr
     """
     from scipy import ndimage
 
-    top = _cell_tops(flat, inside, height, grid.width * grid.height).reshape(grid.height, grid.width)
+    top = _cell_tops(flat, inside, height, grid.width * grid.height)
+    tall = (top >= np.float32(min_height)).reshape(grid.height, grid.width).view(np.uint8)
+    del top
     k = 2 * int(round(radius / float(grid.cell))) + 1
     if k > 1:
-        top = ndimage.maximum_filter(top, size=k, mode="nearest")
-    low = (top < np.float32(min_height)).ravel()
-    del top
-    out = np.zeros(flat.size, dtype=bool)
-    idx = np.flatnonzero(inside)
-    out[idx] = low[flat[idx]]
+        tall = ndimage.maximum_filter(tall, size=k, mode="constant", cval=0)
+    low = tall.ravel() == 0
+    del tall
+    n = flat.size
+    out = np.zeros(n, dtype=bool)
+
+    def work(s):
+        e = min(s + _CHUNK, n)
+        ins = inside[s:e]
+        o = out[s:e]
+        o[ins] = low[flat[s:e][ins]]
+
+    _map_chunks(work, n)
     return out
 
 
@@ -478,12 +487,13 @@ class OrchardMapParams:
         on the family by up to 0.056.  Validation (family seeds 108-110,
         the independent scenes with new seeds): the independent worst case
         rose from 0.672 to 0.713 (median 0.940 to 0.947), the family's
-        worst at 400 points/m^2 from 0.945 to 0.948, no scene fell
+        worst at 400 points/m^2 from 0.945 to 0.948, no scene lower by more than 0.002
         (docs/accuracy.md).  Obstacles lower than this everywhere within the
         radius (stones, low stakes, seedlings) become driveable: set 0 where
         they matter.
     obstacle_radius : float
-        See ``min_obstacle_height``, m (0.4).
+        See ``min_obstacle_height``, m (0.4).  An explicit ``min_obstacle_height``
+        applies without ``refine`` too (over the band's ground of step 1).
     """
 
     coarse_scene: int = 1
@@ -573,13 +583,20 @@ class OrchardMapParams:
             _check_alpha_beta(self.alpha, self.beta)
         if self.neighbourhood is not None:
             _check_strength(self.neighbourhood)
-        h = self.min_obstacle_height
-        if h is not None and not (math.isfinite(h) and 0 <= h < self.max_height):
+        h = self.min_obstacle_height_used
+        if not (math.isfinite(h) and h >= 0):
             raise InputError(
-                f"The minimum obstacle height must be 0 m (off) or more and below the maximum "
-                f"height of {self.max_height:g} m (got {h}); the default is 0.55 m.")
+                f"The minimum obstacle height must be 0 m (off) or more (got {h}); the default is "
+                f"{_MIN_OBSTACLE_HEIGHT:g} m.")
+        if h >= self.max_height:
+            raise InputError(
+                f"The minimum obstacle height ({h:g} m) must lie below the maximum height "
+                f"({self.max_height:g} m), or nothing would be an obstacle: set MIN_OBSTACLE_HEIGHT "
+                "below MAX_HEIGHT, or to 0 to turn the low-vegetation rule off.")
         if not (math.isfinite(self.obstacle_radius) and self.obstacle_radius >= 0):
-            raise InputError(f"The obstacle radius must be 0 m or more (got {self.obstacle_radius}).")
+            raise InputError(
+                f"The obstacle radius must be 0 m or more (got {self.obstacle_radius}); the "
+                "default is 0.4 m.")
 
 
 @dataclass(frozen=True)
@@ -777,7 +794,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     if params.flatten_used:
         # the fine cloth over the heights above the ground under the band: a flat cloud on any terrain
         kept_pts[:, 2] = h_kept
-    if not (sides or (low_veg > 0 and not params.flatten_used)):
+    if not sides and (low_veg == 0 or params.flatten_used):
         h_kept = None     # with the flattened cloud, kept_pts' heights are h_kept
     if not keep_heights:
         del h_coarse
@@ -833,6 +850,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     if sides:
         ground_kept &= ~_obstacle_sides(flat, inside, h_kept, h_fine, ground_kept, grid,
                                         params.side_step, params.side_height, params.side_climb)
+        if low_veg == 0:
+            h_kept = None
         if not keep_heights:
             h_fine = None
     if params.refine and params.column_gap > 0:
@@ -842,7 +861,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         del under
     if low_veg > 0:
         mon.check()
-        ground_kept |= _low_vegetation(flat, inside, kept_pts[:, 2] if params.flatten_used else h_kept,
+        ground_kept |= _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
                                        grid, low_veg, params.obstacle_radius)
     h_kept = None
     counter.add_cells(flat, inside, ~ground_kept)

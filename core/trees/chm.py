@@ -830,9 +830,7 @@ def _terrain_over(path: str, cloud: PointCloud, pad: float):
     (x0, y0, _z0), (x1, y1, _z1) = cloud.bounds
     values, gt = read_raster_over(path, x0 - pad, y0 - pad, x1 + pad, y1 + pad)
     if values.size == 0:
-        raise InputError(
-            f"The terrain model {path} does not cover the point cloud. Check that both are in the "
-            "same CRS and area.")
+        raise InputError.of("terrain_not_covering", path=path)
     return values, gt
 
 
