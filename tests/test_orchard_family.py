@@ -278,8 +278,8 @@ def test_low_vegetation_is_driveable_and_bushes_rims_and_posts_stay_obstacles():
 
 def test_low_vegetation_rule_equals_a_brute_force_count_and_works_without_flatten():
     """_low_vegetation against a per-point loop; with FLATTEN off the rule still clears the weeds."""
-    from grove.core.occupancy.orchard import _low_vegetation
     from grove.core.io.raster import GridSpec
+    from grove.core.occupancy.orchard import _low_vegetation
 
     rng = np.random.default_rng(3)
     g = GridSpec(0.0, 2.0, 0.1, 20, 20)
