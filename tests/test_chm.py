@@ -388,6 +388,19 @@ def test_terrain_raster_is_read_with_its_scale_and_only_over_the_cloud(tmp_path)
     south, gts = read_raster_over(south_path, 1010.0, 1950.0, 1020.0, 1960.0)
     assert gts == gtn and np.array_equal(np.isnan(south), np.isnan(north))
     assert np.allclose(south[np.isfinite(south)], north[np.isfinite(north)])
+    # and stored east to west and south up: flipped both ways, the same window
+    flip_path = str(tmp_path / "flipped.tif")
+    ramp = (np.arange(40)[:, None] * 50 + np.arange(50)[None, :]).astype(np.int16)
+    for p, gt_, a in ((path, (1000.0, 2.0, 0.0, 2000.0, 0.0, -2.0), ramp),
+                      (flip_path, (1100.0, -2.0, 0.0, 1920.0, 0.0, 2.0), ramp[::-1, ::-1])):
+        ds = gdal.GetDriverByName("GTiff").Create(p, 50, 40, 1, gdal.GDT_Int16)
+        ds.SetGeoTransform(gt_)
+        ds.GetRasterBand(1).WriteArray(a)
+        ds = None
+    plain, gtp = read_raster_over(path, 1010.0, 1950.0, 1020.0, 1960.0)
+    flipped, gtf = read_raster_over(flip_path, 1010.0, 1950.0, 1020.0, 1960.0)
+    assert gtf == gtp == (1008.0, 2.0, 0.0, 1962.0, 0.0, -2.0)
+    assert np.array_equal(flipped, plain) and plain[0, 0] == 19 * 50 + 4
 
 
 def test_algorithm_terrain_window_reaches_the_coarse_grid_s_edge_cells(tmp_path, run_alg):

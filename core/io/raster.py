@@ -448,11 +448,11 @@ def read_raster_window(path: str, band: int, window: Tuple[int, int, int, int],
 
 def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: float,
                      band: int = 1, budget: int = DEFAULT_GRID_BUDGET):
-    """The window of a north-up (or south-up) raster over a box, with one cell to spare.
+    """The window of a north-up raster (or one flipped) over a box, with one cell to spare.
 
     Reads only the window (in strips), applies the band's scale and offset
     and turns nodata (the GDAL mask band, the nodata value, non-finite
-    values) into NaN; a south-up raster is flipped.
+    values) into NaN; a south-up or east-to-west raster is flipped.
 
     Parameters
     ----------
@@ -466,9 +466,10 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     Returns
     -------
     values : ndarray of float64, shape (h, w)
-        Row 0 is the north.  Empty (0, 0) when the box misses the raster.
+        Row 0 is the north, column 0 the west.  Empty (0, 0) when the box
+        misses the raster.
     geotransform : tuple of 6 floats
-        The window's, north up.
+        The window's, north up and west to east.
 
     Raises
     ------
@@ -482,17 +483,14 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
         raise InputError(
             f"The raster '{path}' is rotated. Warp it to a north-up grid first "
             "(Raster > Projections > Warp).")
-    if gt[1] < 0:
-        raise InputError(
-            f"The raster '{path}' runs from east to west (a negative cell width). Warp it "
-            "to a north-up grid first (Raster > Projections > Warp).")
-    c0 = max(int(math.floor((xmin - gt[0]) / gt[1])) - 1, 0)
-    c1 = min(int(math.ceil((xmax - gt[0]) / gt[1])) + 1, info.width)
+    ca, cb = (xmin - gt[0]) / gt[1], (xmax - gt[0]) / gt[1]
+    c0 = max(int(math.floor(min(ca, cb))) - 1, 0)
+    c1 = min(int(math.ceil(max(ca, cb))) + 1, info.width)
     ra, rb = (ymax - gt[3]) / gt[5], (ymin - gt[3]) / gt[5]
     r0 = max(int(math.floor(min(ra, rb))) - 1, 0)
     r1 = min(int(math.ceil(max(ra, rb))) + 1, info.height)
     if c1 <= c0 or r1 <= r0:
-        return np.empty((0, 0)), (gt[0], gt[1], 0.0, gt[3], 0.0, -abs(gt[5]))
+        return np.empty((0, 0)), (gt[0], abs(gt[1]), 0.0, gt[3], 0.0, -abs(gt[5]))
     if 8 * (c1 - c0) * (r1 - r0) > budget:
         raise InputError(
             f"The window of '{path}' over the cloud is {c1 - c0} x {r1 - r0} cells, more than the "
@@ -501,10 +499,16 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     values = values.astype(np.float64, copy=False)
     values[~valid] = np.nan
     x0 = gt[0] + c0 * gt[1]
+    if gt[1] < 0:                                  # east to west: column 0 is the east
+        values = values[:, ::-1]
+        x0 = gt[0] + c1 * gt[1]
+    y0 = gt[3] + r0 * gt[5]
     if gt[5] > 0:                                  # south up: row 0 is the south
         values = values[::-1]
-        return np.ascontiguousarray(values), (x0, gt[1], 0.0, gt[3] + r1 * gt[5], 0.0, -gt[5])
-    return values, (x0, gt[1], 0.0, gt[3] + r0 * gt[5], 0.0, gt[5])
+        y0 = gt[3] + r1 * gt[5]
+    if gt[1] < 0 or gt[5] > 0:
+        values = np.ascontiguousarray(values)
+    return values, (x0, abs(gt[1]), 0.0, y0, 0.0, -abs(gt[5]))
 
 
 def write_binary_map(src_path: str, band: int, threshold: float, out_path: str,
