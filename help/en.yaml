@@ -300,7 +300,7 @@ orchardmap: >-
   keeps a vote: a point is off-ground when it is more than the fine threshold above the smoothed cloth
   <i>or</i> 0.5 m or more above the plain one. And a ground point lying the fine threshold (0.2 m) or more
   below an off-ground point of its own map cell counts as off-ground: it is the foot of a bush wall or
-  lies under a canopy, not driveable ground. The four settings below also belong to the refinement. Off:
+  lies under a canopy, not driveable ground. The five settings below also belong to the refinement. Off:
   the paper's rule, cloths and prior, off-ground when |height above the plain fine cloth| &ge; the fine
   threshold; with GROUND_METHOD 0 exactly what the graphical model computes. On the orchard family of docs/accuracy.md the
   paper's rule falls to min(precision, recall) 0.33 in alleys of tall grass; with the refinement the worst
