@@ -487,13 +487,13 @@ class OrchardMapParams:
         on the family by up to 0.056.  Validation (family seeds 108-110,
         the independent scenes with new seeds): the independent worst case
         rose from 0.672 to 0.713 (median 0.940 to 0.947), the family's
-        worst at 400 points/m^2 from 0.945 to 0.948, no scene lower by more than 0.002
-        (docs/accuracy.md).  Obstacles lower than this everywhere within the
-        radius (stones, low stakes, seedlings) become driveable: set 0 where
-        they matter.
+        worst at 400 points/m^2 from 0.945 to 0.948, no scene lower by
+        more than 0.002 (docs/accuracy.md).  Obstacles lower than this
+        everywhere within the radius (stones, low stakes, seedlings) become
+        driveable: set 0 where they matter.  An explicit value applies
+        without ``refine`` too (over the ground of step 1).
     obstacle_radius : float
-        See ``min_obstacle_height``, m (0.4).  An explicit ``min_obstacle_height``
-        applies without ``refine`` too (over the band's ground of step 1).
+        See ``min_obstacle_height``, m (0.4).
     """
 
     coarse_scene: int = 1
