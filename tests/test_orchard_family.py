@@ -260,8 +260,11 @@ def test_low_vegetation_is_driveable_and_bushes_rims_and_posts_stay_obstacles():
     origin = np.array([500000.0, 4000000.0, 100.0])
     xyz = _weeds_bush_post()
     out = {}
+    ground, n_low = {}, {}
     for h in (None, 0.0):
-        m = core.orchard_map(xyz, origin, core.OrchardMapParams(min_obstacle_height=h)).map
+        res = core.orchard_map(xyz, origin, core.OrchardMapParams(min_obstacle_height=h))
+        m = res.map
+        ground[h], n_low[h] = res.ground, res.low_vegetation
         e, g = m.mean(), m.grid
         rows, cols = np.mgrid[0:g.height, 0:g.width]
         cx = g.xmin - origin[0] + (cols + 0.5) * g.cell
@@ -272,6 +275,10 @@ def test_low_vegetation_is_driveable_and_bushes_rims_and_posts_stay_obstacles():
                       rim=np.nanmean(e[(rc > 0.6) & (rc < 0.75)] > 0.5),
                       post=np.nanmax(e[(np.abs(cx - 10.5) < 0.05) & (np.abs(cy - 2.0) < 0.05)]))
     assert out[0.0]["weeds"] > 0.2 and out[None]["weeds"] == 0.0
+    # the points it turned (measured 22,228) all lie in the weed strip, and it turns none back
+    turned = ground[None] & ~ground[0.0]
+    assert turned.sum() == n_low[None] > 15000 and n_low[0.0] == 0
+    assert ((xyz[turned, 0] > 1) & (xyz[turned, 0] < 5)).all() and not (ground[0.0] & ~ground[None]).any()
     for h in out:
         assert out[h]["bush"] > 0.95 and out[h]["rim"] > 0.95 and out[h]["post"] > 0.7
 

@@ -627,6 +627,9 @@ class OrchardMapResult:
         The mean tilt removed before the cloth simulations (rise over run,
         e.g. 0.17 for 17 %; 0 when none was: ``detrend`` off or a tilt
         under 2 %).
+    low_vegetation : int
+        Points the cloths called off-ground that the low-vegetation rule
+        (``OrchardMapParams.min_obstacle_height``) counted as ground.
     """
 
     map: OccupancyMap
@@ -638,6 +641,7 @@ class OrchardMapResult:
     above: int
     timings: dict = field(default_factory=dict)
     tilt: float = 0.0
+    low_vegetation: int = 0
 
 
 def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapParams = OrchardMapParams(),
@@ -859,10 +863,15 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                                  params.column_gap)
         ground_kept &= ~under
         del under
+    n_low = 0
     if low_veg > 0:
         mon.check()
-        ground_kept |= _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
-                                       grid, low_veg, params.obstacle_radius)
+        low = _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
+                              grid, low_veg, params.obstacle_radius)
+        low &= ~ground_kept
+        n_low = int(np.count_nonzero(low))
+        ground_kept |= low
+        del low
     h_kept = None
     counter.add_cells(flat, inside, ~ground_kept)
     del flat, inside
@@ -903,7 +912,8 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         height[counted] = h_fine
     mon.report(1.0)
     tilt = math.hypot(*plane) if plane is not None else 0.0
-    return OrchardMapResult(omap, kept, ground, counted, height, below, above, timings, tilt)
+    return OrchardMapResult(omap, kept, ground, counted, height, below, above, timings, tilt,
+                            low_vegetation=n_low)
 
 
 def orchard_cloud(cloud: PointCloud, result: OrchardMapResult) -> PointCloud:
