@@ -237,6 +237,27 @@ def test_orchard_map_is_bitwise_the_numpy_one(monkeypatch, ignored):
     assert np.array_equal(a.height, b.height, equal_nan=True)
     assert (a.below, a.above) == (b.below, b.above)
     assert a.map.prior == b.map.prior
+    assert a.low_vegetation == b.low_vegetation
+
+
+def test_low_vegetation_is_the_numpy_one(monkeypatch):
+    """The low-vegetation rule's cells and points both ways: float32 and float64 heights, NaN, outside points."""
+    from grove.core import GridSpec
+    from grove.core.occupancy.orchard import _low_vegetation
+
+    rng = np.random.default_rng(8)
+    g = GridSpec(0.0, 3.0, 0.05, 60, 60)
+    n = 20000
+    flat = rng.integers(0, g.width * g.height, n).astype(np.int32)
+    inside = rng.random(n) > 0.03
+    h64 = rng.uniform(0, 0.5, n)
+    h64[rng.random(n) < 0.0004] = 1.0                # about half the 17 x 17 windows hold one
+    h64[rng.random(n) < 0.01] = np.nan
+    h64[:6] = 0.55                                   # exactly the height, and its float32 neighbour
+    h64[6:12] = np.nextafter(np.float32(0.55), np.float32(0))
+    for height in (h64, h64.astype(np.float32)):
+        a, b = _both(monkeypatch, lambda: _low_vegetation(flat, inside, height, g, 0.55, 0.4))
+        assert np.array_equal(a, b) and 0.05 < a.mean() < 0.95 and not a[~inside].any()
 
 
 def test_obstacle_sides_are_the_numpy_ones(monkeypatch):

@@ -121,6 +121,22 @@ def under_obstacles(flat, z, off, cells, gap, out):
         out[i] = (not off[i]) and z[i] <= lim
 
 
+@nb.njit(cache=True, nogil=True)
+def tall_cells(flat, inside, height, min_height, tall):
+    """``tall[cell] = 1`` where an inside point's float32 height is ``min_height`` or more (NaN never)."""
+    h = np.float32(min_height)
+    for i in range(flat.shape[0]):
+        if inside[i] and np.float32(height[i]) >= h:
+            tall[flat[i]] = 1
+
+
+@nb.njit(cache=True, nogil=True, parallel=True)
+def low_points(flat, inside, low, out):
+    """``out[i] = inside[i] and low[flat[i]]``."""
+    for i in nb.prange(flat.shape[0]):
+        out[i] = inside[i] and low[flat[i]]
+
+
 @nb.njit(cache=True, nogil=True, inline="always")
 def _copy_row(src, i, dst, j):
     dst[j, 0] = src[i, 0]

@@ -298,15 +298,26 @@ def _low_vegetation(flat: np.ndarray, inside: np.ndarray, height: np.ndarray, gr
     """
     from scipy import ndimage
 
-    top = _cell_tops(flat, inside, height, grid.width * grid.height)
-    tall = (top >= np.float32(min_height)).reshape(grid.height, grid.width).view(np.uint8)
-    del top
+    n = flat.size
+    cells = grid.width * grid.height
+    kern = kernels(n)
+    if kern is not None:
+        tall = np.zeros(cells, dtype=np.uint8)
+        kern.tall_cells(flat, np.asarray(inside, dtype=bool), height, float(min_height), tall)
+    else:
+        top = _cell_tops(flat, inside, height, cells)
+        tall = (top >= np.float32(min_height)).view(np.uint8)
+        del top
+    tall = tall.reshape(grid.height, grid.width)
     k = 2 * int(round(radius / float(grid.cell))) + 1
     if k > 1:
         tall = ndimage.maximum_filter(tall, size=k, mode="constant", cval=0)
     low = tall.ravel() == 0
     del tall
-    n = flat.size
+    if kern is not None:
+        out = np.empty(n, dtype=bool)
+        kern.low_points(flat, np.asarray(inside, dtype=bool), low, out)
+        return out
     out = np.zeros(n, dtype=bool)
 
     def work(s):
