@@ -20,7 +20,7 @@ import pytest
 
 pytest.importorskip("distributed")
 
-from tilefactory import point_keys, raster_agreement, write_split  # noqa: E402
+from tilefactory import point_keys, raster_agreement, weeds_orchard, write_split, write_xyz_split  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STAGE = os.path.join(ROOT, ".build", "plugins")
@@ -45,6 +45,10 @@ def scenes(tmp_path_factory):
     orchard = make_orchard(OrchardScene(size_x=120, size_y=120, density=20), seed=7)
     out["orchard"] = write_split(orchard, str(base / "orchard"), str(base / "orchard.laz"))
     out["orchard_whole"] = str(base / "orchard.laz")
+    # rough weeds in every alley, bushes in rows: the low-vegetation rule at work across the seams
+    out["weedy"] = write_xyz_split(weeds_orchard(), str(base / "weedy"), str(base / "weedy.laz"),
+                                   seam=(18.3, 11.7))
+    out["weedy_whole"] = str(base / "weedy.laz")
     out["base"] = str(base)
     return out
 
@@ -338,6 +342,26 @@ def test_orchard_tiles_equal_the_single_cloud(scenes, client, tmp_path):
                                   band=2)
     assert k_same == 1.0                               # measured: every cell's k the same
     assert result.extra["cells"] == pytest.approx(int(np.count_nonzero(single.map.n)), rel=0.005)
+
+
+def test_orchard_tiles_with_low_vegetation_equal_the_single_cloud(scenes, client, tmp_path):
+    """Grass alleys cut by the seams: the low-vegetation rule gives every cell the single run's k."""
+    from grove.core import occupancy
+    from grove.core.tiles import orchard_map_tiles
+
+    params = occupancy.OrchardMapParams()
+    result = orchard_map_tiles(scenes["weedy"], str(tmp_path / "out"), params, tile_size=12,
+                               buffer=20, client=client, counts=str(tmp_path / "counts.tif"))
+    single, _cloud = occupancy.orchard_map_file(scenes["weedy_whole"], params)
+    off, _cloud = occupancy.orchard_map_file(scenes["weedy_whole"],
+                                             occupancy.OrchardMapParams(min_obstacle_height=0))
+    # measured: 121,128 of the 164,278 points the cloths called off-ground made ground
+    assert single.low_vegetation > 100_000
+    assert int(off.map.k.sum()) - int(single.map.k.sum()) == single.low_vegetation
+    k_same, cells = raster_agreement(single.map.k.astype(float), single.map.grid,
+                                     result.outputs["counts"], band=2)
+    # measured: every cell's k the same, 346,080 cells in 12 tiles
+    assert len(result.tiles) >= 9 and cells > 300_000 and k_same == 1.0
 
 
 def test_orchard_tiles_with_the_coarse_cloth_equal_the_single_cloud(scenes, client, tmp_path):

@@ -52,3 +52,51 @@ def raster_agreement(single, single_grid, path, atol=0.0, band=1):
     data = np.isfinite(a) | np.isfinite(b)
     same = (np.isnan(a) & np.isnan(b)) | (np.abs(a - b) <= atol)
     return float(np.count_nonzero(same & data)) / max(int(np.count_nonzero(data)), 1), int(data.sum())
+
+
+def weeds_orchard(size=(36.0, 24.0), density=600, seed=5, x0=500000.0, y0=5400000.0):
+    """Rows of 0.95 m dome bushes (radius 0.8 m, every 6 m across, 4 m along) with rough weeds
+    0-0.45 m tall (75 % cover) in the alleys between x = 1-4 m of every 6 m; ``(N, 3)`` absolute."""
+    rng = np.random.default_rng(seed)
+    n = int(size[0] * size[1] * density)
+    xy = rng.uniform((0.0, 0.0), size, (n, 2))
+    z = np.zeros(n)
+    u = xy[:, 0] % 6.0
+    weeds = (u > 1.0) & (u < 4.0) & (rng.random(n) < 0.75)
+    z[weeds] = rng.uniform(0.0, 0.45, int(weeds.sum()))
+    r = np.hypot(u - 5.0, (xy[:, 1] % 4.0) - 2.0)
+    bush = r < 0.8
+    z[bush] = 0.9 * np.sqrt(1 - (r[bush] / 0.8) ** 2) + 0.05
+    z += 100.0 + 0.01 * rng.standard_normal(n)
+    return np.column_stack([xy[:, 0] + x0, xy[:, 1] + y0, z])
+
+
+def write_xyz_split(xyz, folder, whole, seam):
+    """Unclassified points (EPSG:32632) to ``whole`` and cut at ``seam`` (from the south-west
+    corner, m) into four files ``p<row><col>.laz`` in ``folder``."""
+    import laspy
+    from osgeo import osr
+
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(32632)
+    wkt = srs.ExportToWkt()
+
+    def write(pts, path):
+        header = laspy.LasHeader(point_format=6, version="1.4")
+        header.scales = np.array([0.001, 0.001, 0.001])
+        header.offsets = np.floor(xyz.min(axis=0))
+        las = laspy.LasData(header)
+        las.x, las.y, las.z = pts[:, 0], pts[:, 1], pts[:, 2]
+        las.classification = np.ones(len(pts), np.uint8)
+        las.header.vlrs.append(laspy.vlrs.known.WktCoordinateSystemVlr(wkt))
+        las.header.global_encoding.wkt = True
+        las.write(path)
+
+    os.makedirs(folder, exist_ok=True)
+    write(xyz, whole)
+    cx, cy = np.floor(xyz[:, 0].min()) + seam[0], np.floor(xyz[:, 1].min()) + seam[1]
+    for j, south in enumerate((True, False)):
+        for i, west in enumerate((True, False)):
+            m = ((xyz[:, 0] < cx) if west else (xyz[:, 0] >= cx)) & ((xyz[:, 1] < cy) if south else (xyz[:, 1] >= cy))
+            write(xyz[m], os.path.join(folder, f"p{j}{i}.laz"))
+    return folder
