@@ -255,6 +255,7 @@ def test_low_vegetation_is_the_numpy_one(monkeypatch):
     h64[rng.random(n) < 0.01] = np.nan
     h64[:6] = 0.55                                   # exactly the height, and its float32 neighbour
     h64[6:12] = np.nextafter(np.float32(0.55), np.float32(0))
+    flat[~inside] = rng.choice([-10 ** 9, 10 ** 9], int((~inside).sum()))   # never read
     for height in (h64, h64.astype(np.float32)):
         a, b = _both(monkeypatch, lambda: _low_vegetation(flat, inside, height, g, 0.55, 0.4))
         assert np.array_equal(a, b) and 0.05 < a.mean() < 0.95 and not a[~inside].any()

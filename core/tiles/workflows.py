@@ -114,8 +114,7 @@ def minimum_buffer(kind: str, params) -> float:
     """The buffer (m) below which a workflow's results change near the seams.
 
     ``ground`` and ``orchard``: 10 cloth cells of the (coarse) cloth, at
-    least 20 m (CSF's edge effects; for ``orchard`` also the low-vegetation
-    rule's ``obstacle_radius``); ``palm``: the largest crown (twice
+    least 20 m (CSF's edge effects); ``palm``: the largest crown (twice
     ``max_crown_radius``, or twice the default spacing when it is
     automatic) plus half the smoothing window and the top window (the
     automatic ones at ``default_spacing``), at least 20 m when the ground
@@ -124,7 +123,7 @@ def minimum_buffer(kind: str, params) -> float:
     if kind == "ground":
         return max(20.0, 10 * params.cloth_resolution)
     if kind == "orchard":
-        return max(20.0, 10 * params.coarse_resolution, float(params.obstacle_radius))
+        return max(20.0, 10 * params.coarse_resolution)
     p = params.pouring
     s = p.default_spacing
     radius = p.max_crown_radius if p.max_crown_radius > 0 else max(3.0, s)
