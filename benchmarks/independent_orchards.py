@@ -83,21 +83,6 @@ def _score(values, n, obstacle):
                 p40=tp4 / max(int(pred.sum()), 1), r40=tp4 / max(int(y.sum()), 1))
 
 
-class _quiet_stdout:
-    """The official CSF library prints its progress on file descriptor 1: send it to /dev/null."""
-
-    def __enter__(self):
-        sys.stdout.flush()
-        self._null = os.open(os.devnull, os.O_WRONLY)
-        self._saved = os.dup(1)
-        os.dup2(self._null, 1)
-
-    def __exit__(self, *exc):
-        os.dup2(self._saved, 1)
-        os.close(self._saved)
-        os.close(self._null)
-
-
 def run_scene(p, out=OUT):
     import laspy
     from grove.core.occupancy import OrchardMapParams, orchard_map
@@ -116,8 +101,7 @@ def run_scene(p, out=OUT):
     m = orchard_map(xyz - origin, origin, OrchardMapParams()).map
     grove_v, grove_n = _on_truth_grid(np.asarray(m.mean(), np.float64), np.asarray(m.n), m.grid,
                                       x0, y0, obstacle.shape)
-    with _quiet_stdout():
-        keep, off = official_offground(xyz, cell=CELL, rigidness=2)
+    keep, off = official_offground(xyz, cell=CELL, rigidness=2)
     kx = xyz[keep]
     i = np.floor((kx[:, 0] - x0) / CELL + 1e-9).astype(np.int64)
     j = np.floor((kx[:, 1] - y0) / CELL + 1e-9).astype(np.int64)

@@ -9,9 +9,28 @@ mean under the *naive* prior (alpha, beta = the mean off-ground and ground
 counts per observed cell).
 """
 
+import os
+import sys
+from contextlib import contextmanager
+
 import numpy as np
 
-__all__ = ["official_cloth", "bilinear", "official_offground", "naive_prior_mean"]
+__all__ = ["official_cloth", "bilinear", "official_offground", "naive_prior_mean", "quiet_stdout"]
+
+
+@contextmanager
+def quiet_stdout():
+    """The official CSF library prints its progress on file descriptor 1: send it to /dev/null."""
+    sys.stdout.flush()
+    null = os.open(os.devnull, os.O_WRONLY)
+    saved = os.dup(1)
+    os.dup2(null, 1)
+    try:
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(null)
 
 
 def official_cloth(xyz, resolution, rigidness, threshold=0.5):
@@ -26,7 +45,8 @@ def official_cloth(xyz, resolution, rigidness, threshold=0.5):
     csf.params.interations = 500
     csf.params.time_step = 0.65
     csf.setPointCloud(xyz)
-    nodes = np.asarray(csf.do_cloth_export(), dtype=np.float64).reshape(-1, 3)
+    with quiet_stdout():
+        nodes = np.asarray(csf.do_cloth_export(), dtype=np.float64).reshape(-1, 3)
     ys = nodes[:, 1]
     nx = int(np.argmax(ys != ys[0])) if np.any(ys != ys[0]) else len(ys)
     grid = nodes[:, 2].reshape(-1, nx)
@@ -61,7 +81,8 @@ def official_offground(xyz_abs, cell=0.05, rigidness=2):
     csf.params.bSloopSmooth = False
     csf.setPointCloud(kept)
     ground, off_idx = CSF.VecInt(), CSF.VecInt()
-    csf.do_filtering(ground, off_idx, False)
+    with quiet_stdout():
+        csf.do_filtering(ground, off_idx, False)
     off = np.zeros(len(kept), dtype=bool)
     off[np.asarray(off_idx, dtype=np.int64)] = True
     return keep, off

@@ -17,6 +17,7 @@ from typing import List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from ..errors import InputError
+from ..io.raster import _rotated
 from ..progress import as_monitor
 
 _CHUNK = 1 << 22  # values per chunk in streaming passes (~4M)
@@ -253,13 +254,12 @@ def _check_geotransform(geotransform) -> tuple:
         raise InputError("The raster has no valid geotransform; georeference it first.")
     if gt[1] == 0.0 or gt[5] == 0.0 or not all(map(math.isfinite, gt)):
         raise InputError("The raster's cell size is zero or not finite; check its georeferencing.")
-    if abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5]):
+    if _rotated(gt):
         raise InputError(
             "The raster is rotated or sheared (its geotransform has rotation "
             "terms). Warp it to a north-up grid first with 'Warp (reproject)'."
         )
-    # rotation terms below 1e-9 of a cell (rounding in a GeoTIFF's tags) are none
-    return (gt[0], gt[1], 0.0, gt[3], 0.0, gt[5])
+    return (gt[0], gt[1], 0.0, gt[3], 0.0, gt[5])         # rounding-sized rotation terms dropped
 
 
 def rasterize_labels(polygons: Sequence[Sequence[np.ndarray]], obstacle: Sequence[bool],

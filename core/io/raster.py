@@ -218,6 +218,35 @@ def read_raster(path: str, band: int = 1):
     return values, info.geotransform, info.crs_wkt
 
 
+#: rotation terms below this fraction of a cell (rounding in a GeoTIFF's tags) are none
+_ROTATION_TOLERANCE = 1e-9
+
+
+def _rotated(gt) -> bool:
+    """Whether a GDAL geotransform has rotation or shear terms beyond rounding."""
+    return (abs(gt[2]) > _ROTATION_TOLERANCE * abs(gt[1])
+            or abs(gt[4]) > _ROTATION_TOLERANCE * abs(gt[5]))
+
+
+def _north_up(values: np.ndarray, gt, col0: int = 0, row0: int = 0):
+    """``(values, geotransform)`` of a grid flipped to row 0 north and column 0 west.
+
+    ``values`` (H, W) is the window from column ``col0`` and row ``row0`` of
+    a raster stored under the unrotated geotransform ``gt``; a south-up or
+    east-to-west window comes back as a flipped view, with the window's
+    geotransform north up and west to east.
+    """
+    h, w = values.shape[:2]
+    if gt[1] < 0:                                  # east to west: column 0 is the east
+        values = values[:, ::-1]
+        col0 += w
+    if gt[5] > 0:                                  # south up: row 0 is the south
+        values = values[::-1]
+        row0 += h
+    return values, (float(gt[0] + col0 * gt[1]), abs(float(gt[1])), 0.0,
+                    float(gt[3] + row0 * gt[5]), 0.0, -abs(float(gt[5])))
+
+
 def read_height_grid(path: str, band: int = 1, what: str = "canopy height model"):
     """A north-up height raster (a CHM, a DTM) as float32 values on a :class:`GridSpec`.
 
@@ -243,22 +272,15 @@ def read_height_grid(path: str, band: int = 1, what: str = "canopy height model"
         A rotated grid, non-square cells, or only nodata cells.
     """
     values, gt, wkt = read_raster(path, band)
-    if abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5]):
+    if _rotated(gt):
         raise InputError(f"The {what} is rotated; warp it to a north-up grid first "
                          "('Warp (reproject)').")
     cx, cy = abs(gt[1]), abs(gt[5])
     if not (cx > 0 and abs(cx - cy) <= 0.01 * cx):
         raise InputError(f"The {what} has non-square cells ({cx:g} x {cy:g}); resample it to "
                          "square cells first.")
-    if gt[5] > 0:  # south-up
-        values = values[::-1]
-        ymax = gt[3] + gt[5] * values.shape[0]
-    else:
-        ymax = gt[3]
-    xmin = gt[0] if gt[1] > 0 else gt[0] + gt[1] * values.shape[1]
-    if gt[1] < 0:
-        values = values[:, ::-1]
-    grid = GridSpec(float(xmin), float(ymax), float(cx), int(values.shape[1]), int(values.shape[0]))
+    values, gt = _north_up(values, gt)
+    grid = GridSpec(gt[0], gt[3], float(cx), int(values.shape[1]), int(values.shape[0]))
     values = values.astype(np.float32)
     if not np.isfinite(values).any():
         raise InputError(f"The {what} has only nodata cells. Check the raster (and its nodata "
@@ -478,8 +500,7 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     """
     info = raster_info(path, band)
     gt = [float(v) for v in info.geotransform]
-    if (abs(gt[2]) > 1e-9 * abs(gt[1]) or abs(gt[4]) > 1e-9 * abs(gt[5])
-            or gt[1] == 0 or gt[5] == 0):
+    if _rotated(gt) or gt[1] == 0 or gt[5] == 0:
         raise InputError(
             f"The raster '{path}' is rotated. Warp it to a north-up grid first "
             "(Raster > Projections > Warp).")
@@ -498,17 +519,8 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     values, valid = read_raster_window(path, band, (c0, r0, c1 - c0, r1 - r0))
     values = values.astype(np.float64, copy=False)
     values[~valid] = np.nan
-    x0 = gt[0] + c0 * gt[1]
-    if gt[1] < 0:                                  # east to west: column 0 is the east
-        values = values[:, ::-1]
-        x0 = gt[0] + c1 * gt[1]
-    y0 = gt[3] + r0 * gt[5]
-    if gt[5] > 0:                                  # south up: row 0 is the south
-        values = values[::-1]
-        y0 = gt[3] + r1 * gt[5]
-    if gt[1] < 0 or gt[5] > 0:
-        values = np.ascontiguousarray(values)
-    return values, (x0, abs(gt[1]), 0.0, y0, 0.0, -abs(gt[5]))
+    values, window_gt = _north_up(values, gt, c0, r0)
+    return np.ascontiguousarray(values), window_gt
 
 
 def write_binary_map(src_path: str, band: int, threshold: float, out_path: str,
