@@ -23,6 +23,7 @@ Usage::
     .venv/bin/python benchmarks/orchard_vs_reference.py             # 5M and 35M points
     .venv/bin/python benchmarks/orchard_vs_reference.py --sizes 5    # quick
     .venv/bin/python benchmarks/orchard_vs_reference.py --big        # + 100M (Grove only)
+    .venv/bin/python benchmarks/orchard_vs_reference.py --rule-off   # + Grove without the low-vegetation rule
 
 Check ``free -g`` first: the 35M reference needs about 5 GiB, the 100M Grove
 run about 10 GiB.  Scenes are cached in ``benchmarks/out/``.
@@ -170,8 +171,12 @@ def _accuracy(tif, truth):
     return out
 
 
-def bench(millions, with_reference=True, side_visibility=0.3, repeat=1):
-    """Grove and the reference on one scene, alternately ``repeat`` times (medians reported)."""
+def bench(millions, with_reference=True, side_visibility=0.3, repeat=1, rule_off=False):
+    """Grove and the reference on one scene, alternately ``repeat`` times (medians reported).
+
+    With ``rule_off`` each round also runs Grove with ``MIN_OBSTACLE_HEIGHT=0`` (the
+    low-vegetation rule off): the rule's cost as the ratio of the two medians.
+    """
     path, truth = _scene(millions, side_visibility)
     import laspy
     with laspy.open(path) as r:
@@ -180,12 +185,19 @@ def bench(millions, with_reference=True, side_visibility=0.3, repeat=1):
     grove_tif = os.path.join(OUT, f"grove_{millions:g}M.tif")
     ref_tif = os.path.join(OUT, f"reference_{millions:g}M.tif")
     g_walls, g_rss, r_walls, r_rss, steps = [], [], [], [], None
+    off_walls = []
     for _rep in range(max(1, repeat)):
         wall, rss, out = _run_measured([QGIS_PROCESS, "--json", "run", "grove:orchardmap", "--",
                                         f"INPUT={path}", f"OUTPUT={grove_tif}"])
         g_walls.append(wall)
         g_rss.append(rss)
         print(f"  Grove     {wall:7.1f} s  {rss:5.2f} GiB", flush=True)
+        if rule_off:
+            wall, rss, out = _run_measured([QGIS_PROCESS, "--json", "run", "grove:orchardmap", "--",
+                                            f"INPUT={path}", f"OUTPUT={grove_tif[:-4]}_rule_off.tif",
+                                            "MIN_OBSTACLE_HEIGHT=0"])
+            off_walls.append(wall)
+            print(f"  Grove, low-vegetation rule off {wall:7.1f} s  {rss:5.2f} GiB", flush=True)
         if with_reference:
             wall, rss, out = _run_measured([sys.executable, os.path.abspath(__file__), "--reference",
                                             path, ref_tif])
@@ -199,6 +211,10 @@ def bench(millions, with_reference=True, side_visibility=0.3, repeat=1):
     print(f"  Grove     median {row['grove']['wall']:.1f} s  P {row['grove']['precision']:.4f} "
           f"R {row['grove']['recall']:.4f} (centre rule {row['grove']['precision_centre']:.4f} / "
           f"{row['grove']['recall_centre']:.4f})", flush=True)
+    if off_walls:
+        row["grove_rule_off"] = {"wall": statistics.median(off_walls), "walls": off_walls}
+        print(f"  Grove with / without the low-vegetation rule (medians): "
+              f"{row['grove']['wall'] / row['grove_rule_off']['wall']:.3f}x", flush=True)
     if with_reference:
         row["reference"] = {"wall": statistics.median(r_walls), "walls": r_walls,
                             "rss_gib": max(r_rss), "steps": steps}
@@ -280,6 +296,8 @@ def main(argv=None):
     ap.add_argument("--side-visibility", type=float, default=0.3)
     ap.add_argument("--repeat", type=int, default=1,
                     help="runs of each side, alternating; the medians are compared")
+    ap.add_argument("--rule-off", action="store_true",
+                    help="also time Grove with the low-vegetation rule off (MIN_OBSTACLE_HEIGHT=0)")
     ap.add_argument("--reference", nargs=2, metavar=("IN", "OUT"), help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
     if a.accuracy:
@@ -295,7 +313,8 @@ def main(argv=None):
     sizes = [float(s) for s in a.sizes.split(",") if s]
     for m in sizes:
         print(f"\n== {m:g}M points ==", flush=True)
-        results.append(bench(m, side_visibility=a.side_visibility, repeat=a.repeat))
+        results.append(bench(m, side_visibility=a.side_visibility, repeat=a.repeat,
+                             rule_off=a.rule_off))
     if a.big:
         print("\n== 100M points (Grove only) ==", flush=True)
         results.append(bench(100, with_reference=False, side_visibility=a.side_visibility))
