@@ -255,6 +255,15 @@ def add_pouring_parameters(alg, base=None, include=None, advanced=()):
             default = getattr(base, field)
         number(alg, name, alg.tr(label), default, minimum,
                integer=name == "N_RAYS", advanced=adv or name in advanced)
+    if include is None or "SMOOTHING_CHOICES" in include:
+        from qgis.core import QgsProcessingParameterString
+
+        choices = () if base is None else base.smoothing_choices
+        alg.addParameter(_compat.set_advanced(QgsProcessingParameterString(
+            "SMOOTHING_CHOICES",
+            alg.tr("Automatic smoothing: scales to choose from per scene (comma list; empty = "
+                   "the smoothing scale alone)"),
+            defaultValue=", ".join(f"{k:g}" for k in choices), optional=True)))
     if include is None or "RAY_CORRECTION" in include:
         alg.addParameter(_compat.set_advanced(QgsProcessingParameterBoolean(
             "RAY_CORRECTION", alg.tr("Ray-based crown correction"), defaultValue=True)))
@@ -274,6 +283,11 @@ def pouring_params_from(alg, parameters, context, base=None):
             values[field] = read(parameters, name, context)
     if "RAY_CORRECTION" in names:
         values["ray_correction"] = alg.parameterAsBool(parameters, "RAY_CORRECTION", context)
+    if "SMOOTHING_CHOICES" in names:
+        from ..core.trees.pouring import parse_smoothing_choices
+
+        values["smoothing_choices"] = parse_smoothing_choices(
+            alg.parameterAsString(parameters, "SMOOTHING_CHOICES", context))
     return replace(base or PouringParams(), **values)
 
 

@@ -82,7 +82,8 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         self.addParameter(_compat.set_advanced(QgsProcessingParameterString(
             self.GROUND_CLASSES, self.tr("Ground classes"), defaultValue="2")))
         add_pouring_parameters(self, PALM_PARAMS, advanced=("MAX_CROWN_RADIUS", "N_RAYS"), include=tuple(
-            n for n in POURING_NAMES if n not in ("SMOOTHING_SIZE", "MIN_HEIGHT")) + ("RAY_CORRECTION",))
+            n for n in POURING_NAMES if n not in ("SMOOTHING_SIZE", "MIN_HEIGHT"))
+            + ("SMOOTHING_CHOICES", "RAY_CORRECTION"))
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TREES, self.tr("Palms"), _compat.TYPE_VECTOR_POINT))
         self.addParameter(QgsProcessingParameterFeatureSink(

@@ -72,7 +72,8 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
         add_ground_method(self, 0, self.tr("Ground (when a tile has no ground class)"))
         add_terrain_check(self)
         add_pouring_parameters(self, PALM_PARAMS, advanced=("MAX_CROWN_RADIUS", "N_RAYS"), include=tuple(
-            n for n in POURING_NAMES if n not in ("SMOOTHING_SIZE", "MIN_HEIGHT")) + ("RAY_CORRECTION",))
+            n for n in POURING_NAMES if n not in ("SMOOTHING_SIZE", "MIN_HEIGHT"))
+            + ("SMOOTHING_CHOICES", "RAY_CORRECTION"))
         add_tile_parameters(self, DEFAULT_BUFFER)
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TREES, self.tr("Palms"), _compat.TYPE_VECTOR_POINT))

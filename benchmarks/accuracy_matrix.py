@@ -121,6 +121,9 @@ def family(seeds, members, densities, log):
 
     methods = {
         "default": lambda c, g, t: P.detect_trees(c, g, P.PALM_PARAMS, dtm=t),
+        # the defaults before session 19: the smoothing scale 0.12 alone, no choice
+        "one_scale": lambda c, g, t: P.detect_trees(c, g, replace(P.PALM_PARAMS, smoothing_choices=()),
+                                                    dtm=t),
         "fixed": lambda c, g, t: P.detect_trees(c, g, P.FIXED_PALM_PARAMS),
     }
     rows = []
@@ -139,14 +142,16 @@ def family(seeds, members, densities, log):
                     rows.append(dict(member=m, density=dn, seed=s, method=v,
                                      **_score(d["ref"], d["ref_h"], xy, h)))
                 log(f"{m} {dn:g}/m² seed {s}: default MA "
-                    f"{rows[-len(lidr_lmf.VARIANTS) - 2]['ma']:.3f} ({time.perf_counter() - t0:.1f} s)")
+                    f"{rows[-len(lidr_lmf.VARIANTS) - len(methods)]['ma']:.3f} "
+                    f"({time.perf_counter() - t0:.1f} s)")
     return rows
 
 
 def family_table(rows, members, densities):
     out = ["| member | default: worst MA (per density " + "/".join(f"{d:g}" for d in densities)
            + ") | default: median | default: worst position error / abs dh (m) "
-           "| before (20 px): worst MA | best lidR-style lmf: worst MA |", "|---|---|---|---|---|---|"]
+           "| one smoothing scale (before session 19): worst MA | before (20 px): worst MA "
+           "| best lidR-style lmf: worst MA |", "|---|---|---|---|---|---|---|"]
     worst = {}
     for m in members:
         sel = [r for r in rows if r["member"] == m]
@@ -155,19 +160,21 @@ def family_table(rows, members, densities):
         dflt = [r for r in sel if r["method"] == "default"]
         per = "/".join(f"{min(r['ma'] for r in dflt if r['density'] == d):.3f}" for d in densities)
         fixed = min(r["ma"] for r in sel if r["method"] == "fixed")
+        one = min(r["ma"] for r in sel if r["method"] == "one_scale")
         best = max(lidr_lmf.VARIANTS, key=lambda v: min(r["ma"] for r in sel if r["method"] == v))
         lmf = min(r["ma"] for r in sel if r["method"] == best)
         w = min(r["ma"] for r in dflt)
         worst[m] = w
         out.append(f"| {m} | {w:.3f} ({per}) | {np.median([r['ma'] for r in dflt]):.3f} | "
                    f"{np.nanmax([r['dpos'] for r in dflt]):.2f} / {np.nanmax([r['dh'] for r in dflt]):.2f} | "
-                   f"{fixed:.3f} | {lmf:.3f} ({best}) |")
+                   f"{one:.3f} | {fixed:.3f} | {lmf:.3f} ({best}) |")
     if worst:
         m = min(worst, key=worst.get)
         allf = [r["ma"] for r in rows if r["method"] == "fixed"]
+        one = [r["ma"] for r in rows if r["method"] == "one_scale"]
         out.append(f"| **worst over the family** | **{worst[m]:.3f}** ({m}) | "
                    f"{np.median([r['ma'] for r in rows if r['method'] == 'default']):.3f} | | "
-                   f"{min(allf):.3f} | |")
+                   f"{min(one):.3f} | {min(allf):.3f} | |")
     return "\n".join(out)
 
 
@@ -352,6 +359,10 @@ def main(argv=None):
     ap.add_argument("--real", action="store_true", help="real plots only")
     ap.add_argument("--family", action="store_true", help="the plantation family only")
     ap.add_argument("--quick", action="store_true", help="3 members, 2 densities, 1 seed")
+    ap.add_argument("--seeds", default="", help="family seeds, e.g. 116,117,118 (default: the "
+                    "validation seeds 104-106)")
+    ap.add_argument("--densities", default="", help="family densities, e.g. 30,60,150,400 "
+                    "(default: all five)")
     ap.add_argument("--cells", default="1", help="real plots: CHM cells as multiples of 0.25 m, "
                     "e.g. 1,2,4 for 0.25, 0.5 and 1 m (the highest of each block)")
     args = ap.parse_args(argv)
@@ -365,6 +376,10 @@ def main(argv=None):
         members = ["spear", "touching", "mixed"] if args.quick else list(PLANTATION_FAMILY)
         densities = (30.0, 150.0) if args.quick else tuple(FAMILY_DENSITIES)
         seeds = VALIDATION_SEEDS[:1] if args.quick else VALIDATION_SEEDS
+        if args.seeds:
+            seeds = tuple(int(s) for s in args.seeds.split(","))
+        if args.densities:
+            densities = tuple(float(s) for s in args.densities.split(","))
         rows = family(seeds, members, densities, log)
         json.dump(rows, open(os.path.join(OUT, "family.json"), "w"), indent=1)
         print(f"## Plantation family, validation seeds {', '.join(map(str, seeds))}\n")

@@ -455,7 +455,16 @@ palminventory: >-
   from 2 and 4 times <i>s</i>, and used when its shortest step is more than 2.5 <i>s</i> and the crown
   blobs at its scale number about one per grid position. The automatic
   smoothing sigma is SMOOTHING_SCALE times <i>s</i>. With fewer than 12 maxima (a few palms) DEFAULT_SPACING
-  (m, a usual planting spacing) is assumed.</dd><dt>Top window as a fraction of the crown spacing
+  (m, a usual planting spacing) is assumed.</dd><dt>Smoothing choices (SMOOTHING_CHOICES; advanced,
+  default 0.09, 0.1, 0.11, 0.12)</dt><dd>With the automatic smoothing (a window of 0), the palms are
+  found at SMOOTHING_SCALE and at each of these sigmas (fractions of the crown spacing <i>s</i>), and
+  another scale replaces SMOOTHING_SCALE when its palms cover the canopy with at least 20 % fewer
+  flaws: canopy farther than 0.7 <i>s</i> from every palm (a palm missed there) and palms closer than
+  0.5 <i>s</i> to another (a crown split in two, counted half). No reference trees are needed. Crowns
+  much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
+  plantation: on fresh validation scenes the choice raised 7 of 192 and lowered none. The log reports
+  the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale runs the detection once more (about 0.2 s
+  per hectare).</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
   times <i>s(h)</i> at its height. 0: use the fixed radius.</dd><dt>Shape merging (SHAPE_MERGE,
   MAX_ELONGATION, SHAPE_MERGE_PROMINENCE; advanced, default 1.4, 1.5 and 2 m)</dt><dd>A top less than
@@ -560,7 +569,12 @@ pouringtrees: >-
   first spacing that the crown blobs confirm, as for young palms; see <i>Palm inventory</i>), and how it
   grows with the tree height, <i>s(h)</i>. The automatic smoothing sigma is
   SMOOTHING_SCALE times <i>s</i> (0.08 by default; the palm inventory uses 0.12). A CHM with fewer than
-  12 maxima says nothing about the spacing: DEFAULT_SPACING (m) is assumed.</dd><dt>Top window as a
+  12 maxima says nothing about the spacing: DEFAULT_SPACING (m) is assumed.</dd><dt>Smoothing choices
+  (SMOOTHING_CHOICES; advanced, default empty)</dt><dd>With the automatic smoothing (a window of 0):
+  further sigmas (fractions of the crown spacing, a comma list such as 0.09, 0.1, 0.11) at which the
+  trees are also found; one replaces SMOOTHING_SCALE when its trees cover the canopy with at least
+  20 % fewer gaps and split crowns (see <i>Palm inventory</i>, whose default this is). Empty: no
+  choice. It was chosen on plantations; forests were not tuned for it.</dd><dt>Top window as a
   fraction of the crown spacing (TOP_WINDOW; advanced, default 0 = use the radius)</dt><dd>A top must be
   the highest smoothed cell within TOP_WINDOW times <i>s(h)</i> at its height (as lidR's
   lmf(ws = f(h))); palms 0.25.</dd><dt>Shape merging (SHAPE_MERGE, MAX_ELONGATION,
@@ -851,7 +865,8 @@ palminventorytiles: >-
   MERGE_PROMINENCE; m, default 0 = off / 2), Top depth (TOP_DEPTH; m, default 0.75), Ray-based crown
   correction (default on) and its thresholds (SADDLE_RISE default 0.5 m, RADIUS_TOLERANCE default 0.35,
   MIN_BORDER_ANGLE default 60 degrees), the crown scale (SMOOTHING_SCALE default 0.12, DEFAULT_SPACING
-  default 9 m, TOP_WINDOW default 0.25), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
+  default 9 m, TOP_WINDOW default 0.25), smoothing choices (SMOOTHING_CHOICES default 0.09, 0.1, 0.11,
+  0.12; the estate's fullest tile chooses, for every tile), shape merging (SHAPE_MERGE default 1.4, MAX_ELONGATION default
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
   default 0.6), blob markers (MARKER_SCALE default 0.28), the closest tops of two trees
   (MIN_TOP_DISTANCE default 0.35), markers without a top (ORPHAN_DISTANCE default 0.6,

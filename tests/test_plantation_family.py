@@ -47,7 +47,9 @@ def test_the_smoothing_follows_the_crowns():
     large, _ = _inventory("touching", 60)        # crowns 10-35 % wider than 6-8 m spacing
     for res in (small, large):
         s = res.trees.crown_scale.spacing
-        assert res.trees.smoothing_window_used == pytest.approx(6 * 0.12 * s, rel=0.01)
+        k = res.trees.crown_scale.smoothing_scale    # chosen among 0.09-0.12 spacings
+        assert 0.09 <= k <= 0.12
+        assert res.trees.smoothing_window_used == pytest.approx(6 * k * s, rel=0.01)
     assert 4.0 < small.trees.crown_scale.spacing < 12.0
 
 
@@ -139,3 +141,35 @@ def test_terrain_on_is_the_models_own_dtm_step_and_the_ramp_raises_by_hand():
     r, c = cells[4]
     assert out.chm[r, c] == pytest.approx(max(m.dsm[r, c] - cloth[r, c] - 2.0, 0.0), abs=1e-5)
     assert np.all(np.isnan(out.chm[~m.footprint])) and np.nanmin(out.chm) >= 0
+
+
+def test_the_smoothing_is_chosen_per_scene_where_one_scale_loses_palms():
+    """Interlocking crowns (seed 314, 60 points/m²): at sigma 0.12 s three palms go missing or
+    split, 0.11 s covers the canopy better, and the choice needs no reference trees.
+    Measured: MA 0.974 with 0.12 alone (SMOOTHING_CHOICES empty), 0.991 with the choice."""
+    from dataclasses import replace
+
+    one = core.PalmInventoryParams(pouring=replace(core.PALM_PARAMS, smoothing_choices=()))
+    p = syn.plantation_member("touching", 314, density=60, size=72.0)
+    scene = syn.make_plantation(p, seed=314)
+    classes = np.where(scene.labels == 2, 2, 1).astype(np.uint8)
+    t = scene.truth.trees
+    ref = np.c_[t["x"], t["y"]]
+    out = {}
+    for name, params in (("one", one), ("choice", core.PalmInventoryParams())):
+        res = core.palm_inventory(scene.xyz - scene.origin, classes, params, origin=scene.origin)
+        out[name] = (res.trees, core.match_trees(ref, np.c_[res.trees.x, res.trees.y], 2.0), res.chm)
+    single, chosen = out["one"], out["choice"]
+    assert np.isnan(single[0].crown_scale.smoothing_scale)        # no choice made
+    assert chosen[0].crown_scale.smoothing_scale == 0.11
+    s = chosen[0].crown_scale.spacing
+    assert chosen[0].smoothing_window_used == pytest.approx(6 * 0.11 * s)
+    assert single[1].mapping_accuracy < 0.98 <= 0.99 <= chosen[1].mapping_accuracy
+    # handed the chosen scale (as the tiles hand on the estate's), a detection uses it directly
+    from grove.core.trees import pouring
+
+    chm = chosen[2]
+    again = pouring.detect_trees(chm.chm, chm.grid, replace(core.PALM_PARAMS, crown_scale=chosen[0].crown_scale),
+                                 dtm=chm.dtm)
+    assert again.smoothing_window_used == pytest.approx(chosen[0].smoothing_window_used)
+    assert again.crown_scale.smoothing_scale == 0.11 and len(again) == len(chosen[0])

@@ -454,7 +454,9 @@ def test_palm_params_find_pitted_touching_crowns():
     m = core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0)
     assert m.mapping_accuracy == 1.0 and m.mean_dpos < 0.3
     assert det.n_markers == len(ref)
-    assert det.smoothing_window_used == pytest.approx(6 * 0.12 * det.crown_scale.spacing)
+    chosen = det.crown_scale.smoothing_scale       # one of the palm defaults' choices
+    assert chosen in core.PALM_PARAMS.smoothing_choices
+    assert det.smoothing_window_used == pytest.approx(6 * chosen * det.crown_scale.spacing)
 
 
 def _young_palms():
@@ -568,7 +570,7 @@ def test_pouring_parameter_table_matches_the_defaults():
         assert field in names, field
         assert generic[name] == default, name     # grove:pouringtrees shows the generic defaults
     # every field in which the palm defaults differ from the generic ones can be set
-    exposed = {row[5] for row in POURING_PARAMS}
+    exposed = {row[5] for row in POURING_PARAMS} | {"smoothing_choices"}   # SMOOTHING_CHOICES, a list
     differ = {f.name for f in fields(core.PouringParams)
               if getattr(core.PALM_PARAMS, f.name) != getattr(core.PouringParams(), f.name)}
     assert differ <= exposed, differ - exposed
@@ -643,6 +645,48 @@ def test_a_low_top_depth_at_the_minimum_height_is_refused_by_name(tmp_path, run_
         run_alg("grove:pouringtrees", {"INPUT": src, "MIN_HEIGHT": 3.5, "LOW_TOP_DEPTH": 3.5,
                                        "OUTPUT_TREES": str(out)})
     assert not out.exists() and open(src, "rb").read() == before
+
+
+def test_smoothing_choices_that_are_no_fractions_are_refused_by_name(tmp_path, run_alg):
+    from qgis.core import QgsProcessingException
+
+    chm, g = crowns_chm(TREES)
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    before = open(src, "rb").read()
+    out = tmp_path / "t.gpkg"
+    with pytest.raises(QgsProcessingException, match="SMOOTHING_CHOICES: '12' is not a fraction of the crown "
+                                                     "spacing in .0, 1.. Give a comma list such as 0.09"):
+        run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "SMOOTHING_CHOICES": "0.1, 12",
+                                       "OUTPUT_TREES": str(out)})
+    assert not out.exists() and open(src, "rb").read() == before
+
+
+def test_algorithm_smoothing_choices_are_logged_and_reported(tmp_path, run_alg):
+    """grove:pouringtrees with the palm inventory's choices: the scale chosen is in the log and
+    SMOOTHING_USED is its window."""
+    from qgis.core import QgsProcessingFeedback
+
+    class Log(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.lines = []
+
+        def pushInfo(self, info):  # noqa: N802 (Qt API)
+            self.lines.append(info)
+
+    chm, g, ref = _palm_grid()
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    feedback = Log()
+    res = run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "SMOOTHING_SCALE": 0.12,
+                                         "SMOOTHING_CHOICES": "0.09,0.1,0.11", "MARKER_SCALE": 0.28,
+                                         "OUTPUT_TREES": str(tmp_path / "t.gpkg")}, feedback=feedback)
+    log = "\n".join(feedback.lines)
+    det = core.detect_trees(chm, g, replace(core.PouringParams(), smoothing_window=0.0, smoothing_scale=0.12,
+                                            smoothing_choices=(0.09, 0.1, 0.11), marker_scale=0.28))
+    k = det.crown_scale.smoothing_scale
+    assert f"Smoothing chosen from SMOOTHING_CHOICES: sigma {k:g} crown spacings" in log
+    assert res["SMOOTHING_USED"] == pytest.approx(det.smoothing_window_used)
+    assert res["TREE_COUNT"] == len(det) == len(ref)
 
 
 def test_algorithm_cancel_writes_nothing(tmp_path, run_alg, cancelling_feedback):
@@ -862,3 +906,40 @@ def test_the_fast_maxima_and_parts_are_the_reference_definitions():
         # the same partition: a one-to-one map between the two labellings
         pairs = np.unique(np.column_stack([fast, slow]), axis=0)
         assert len(pairs) == len(np.unique(fast)) == len(np.unique(slow)), k
+
+
+def test_the_coverage_score_counts_gaps_and_split_crowns():
+    """A closed canopy on a 5 m grid: a missing tree leaves one gap, a split crown two close trees."""
+    from types import SimpleNamespace
+
+    from grove.core.trees.pouring import coverage_score
+
+    g = core.GridSpec(X0, Y0 + 50.0, 0.5, 100, 100)            # 50 m x 50 m of 0.5 m cells
+    chm = np.full(g.shape, 10.0, np.float32)
+    xy = [(X0 + 2.5 + 5 * i, Y0 + 2.5 + 5 * j) for i in range(10) for j in range(10)]
+
+    def score(points):
+        p = np.array(points)
+        return coverage_score(SimpleNamespace(x=p[:, 0], y=p[:, 1], grid=g), chm, 5.0)
+
+    assert score(xy) == 0.0                    # every canopy cell within 0.7 s = 3.5 m of a tree
+    missing = [p for p in xy if p != (X0 + 22.5, Y0 + 27.5)]
+    assert score(missing) == 1.0               # one gap round the missing tree (its neighbours 5 m off)
+    split = missing + [(X0 + 13.5, Y0 + 12.5)]  # 1 m from a tree: both closer than 0.5 s = 2.5 m
+    assert score(split) == 2.0                 # one gap + 0.5 x 2 close trees
+    chm[:, :] = 2.0                            # no canopy above the minimum height: nothing to cover
+    assert score(missing) == 0.0
+
+
+def test_smoothing_choices_are_parsed_and_refused_by_name():
+    from grove.core.trees.pouring import parse_smoothing_choices
+
+    assert parse_smoothing_choices("0.12, 0.1;0.1") == (0.1, 0.12)
+    assert parse_smoothing_choices("") == () and parse_smoothing_choices(None) == ()
+    for bad in ("0.1, x", "0", "1.5", "-0.1"):
+        with pytest.raises(core.InputError, match="SMOOTHING_CHOICES"):
+            parse_smoothing_choices(bad)
+    with pytest.raises(core.InputError, match="at most 8"):
+        parse_smoothing_choices(",".join(str(0.05 + 0.01 * i) for i in range(9)))
+    with pytest.raises(core.InputError, match="SMOOTHING_CHOICES"):
+        core.PouringParams(smoothing_choices=(0.1, 2.0))

@@ -19,8 +19,10 @@ Heyder & Weinacker 2006) as used for oil palms by Kattenborn et al. (2014):
    Gaussian whose window of ``smoothing_window`` metres spans ±3 σ, i.e.
    ``sigma = smoothing_window / 6``, whatever the CHM's cell size;
    ``smoothing_window = 0`` (the palm default) means automatic:
-   ``sigma = smoothing_scale * s``.  The value used is reported
-   (``TreeDetection.smoothing_window_used``).  Nodata cells do
+   ``sigma = smoothing_scale * s``.  With ``smoothing_choices`` (the palm
+   default) the scale is chosen per scene among several, by how well the
+   trees found cover the canopy (:func:`coverage_score`).  The value used is
+   reported (``TreeDetection.smoothing_window_used``).  Nodata cells do
    not pull the smoothed surface down (normalised convolution).
 2. **Sources.**  Every local maximum at or above ``min_height`` of the
    smoothed CHM is a tree top.  A plateau (connected cells of equal height
@@ -102,7 +104,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -164,6 +166,23 @@ class PouringParams:
     smoothing_scale : float
         Automatic smoothing sigma as a fraction of the crown spacing
         (default 0.08; palms 0.12).
+    smoothing_choices : tuple of float
+        Automatic smoothing only: candidate values of ``smoothing_scale``.
+        The trees are detected at ``smoothing_scale`` and at each, and the
+        candidate whose trees cover the canopy best (:func:`coverage_score`:
+        the fewest canopy areas far from every tree, and pairs of trees too
+        close for two crowns; ties go to the candidate nearest
+        ``smoothing_scale``) replaces ``smoothing_scale`` when its score is
+        lower by 20 % or more (in a poor scene every scale leaves many
+        gaps, and small differences are noise).  The choice is
+        kept in the result's crown scale (``CrownScale.smoothing_scale``),
+        so a crown scale handed on (tiles) hands it on too.  Default ``()``,
+        ``smoothing_scale`` alone; palms ``(0.09, 0.10, 0.11, 0.12)``: no one
+        scale suits every plantation (crowns much wider than their spacing
+        want less smoothing than mixed stands), and the choice needs no
+        reference trees.  Chosen on 759 tuning scenes of the plantation
+        family and validated on fresh seeds (docs/accuracy.md); it costs
+        the detection once per candidate.
     scale_kappa : float
         The crown spacing is the spacing of the maxima at the smoothing
         ``scale_kappa * spacing`` (default 0.18; see :func:`estimate_crown_scale`).
@@ -256,6 +275,7 @@ class PouringParams:
 
     smoothing_window: float = 2.75
     smoothing_scale: float = 0.08
+    smoothing_choices: Tuple[float, ...] = ()
     scale_kappa: float = 0.18
     default_spacing: float = 6.0
     min_height: float = 3.5
@@ -290,6 +310,10 @@ class PouringParams:
              "SMOOTHING_SIZE must be 0 (automatic) or a window in metres, e.g. 2.75"),
             (0 < self.smoothing_scale <= 1,
              "SMOOTHING_SCALE must be a fraction of the crown spacing in (0, 1], e.g. 0.08"),
+            (isinstance(self.smoothing_choices, tuple) and len(self.smoothing_choices) <= 8
+             and all(isinstance(k, (int, float)) and 0 < k <= 1 for k in self.smoothing_choices),
+             "SMOOTHING_CHOICES must be at most 8 fractions of the crown spacing in (0, 1], "
+             "e.g. 0.09, 0.1, 0.11, 0.12 (empty: SMOOTHING_SCALE alone)"),
             (0.05 <= self.scale_kappa <= 0.5,
              "SCALE_KAPPA must be in 0.05-0.5, e.g. 0.18"),
             (self.crown_scale is None or isinstance(self.crown_scale, CrownScale),
@@ -352,12 +376,16 @@ class PouringParams:
 #: added blob markers at 0.28 s: window and shape merges between two marked
 #: crowns are refused (worst case over the tuning scenes 0.57 -> 0.75, where
 #: interlocking crowns made the crown spacing 20 % too large); since session
-#: 13 the prominence merge refuses them too (docs/accuracy.md).
+#: 13 the prominence merge refuses them too (docs/accuracy.md).  Since session 19 the
+#: smoothing is chosen per scene among 0.09-0.12 spacings (``smoothing_choices``): 0.12 unless
+#: another covers the canopy with 20 % fewer gaps and split crowns (validation seeds 116-118:
+#: 7 scenes up, none down; the independent palms' worst 0.951 -> 0.959).
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
                             fragment_distance=0.6, marker_scale=0.28, min_top_distance=0.35,
-                            orphan_distance=0.6, top_depth=0.75, low_top_depth=0.5)
+                            orphan_distance=0.6, top_depth=0.75, low_top_depth=0.5,
+                            smoothing_choices=(0.09, 0.10, 0.11, 0.12))
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
@@ -396,6 +424,11 @@ class CrownScale:
         ``sqrt`` of the area per planting position of the planting grid
         (:func:`~grove.core.trees.lattice.planting_lattice`), NaN when the
         canopy shows no grid.
+    smoothing_scale : float
+        The smoothing scale chosen for this canopy from
+        ``PouringParams.smoothing_choices`` (a fraction of ``spacing``), NaN
+        when none was chosen.  A detection handed this scale uses it and
+        does not choose again.
     """
 
     spacing: float
@@ -406,6 +439,7 @@ class CrownScale:
     slope: float
     first_spacing: float = math.nan
     lattice_spacing: float = math.nan
+    smoothing_scale: float = math.nan
 
     @classmethod
     def from_dict(cls, fields: dict) -> "CrownScale":
@@ -1771,6 +1805,11 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         scale = _fallback_scale(params, estimate_crown_scale(
             chm, grid, params.min_height, params.scale_kappa, mon.sub(0.0, 0.08),
             blob_scale=params.marker_scale))
+    if (params.smoothing_window == 0 and params.smoothing_choices and scale is not None
+            and scale.valid):
+        if not math.isfinite(scale.smoothing_scale):
+            return _choose_smoothing(chm, grid, params, scale, dtm, mon.sub(0.08, 1.0))
+        params = replace(params, smoothing_scale=float(scale.smoothing_scale))
     size, top_radius, rmax = resolve_params(params, scale, cell)
     smoothed = smooth_chm(chm, size)
     mon.step(0.1)
@@ -1965,6 +2004,150 @@ def _join_tops(seg, top_rc, top_value, root):
     new_id[keep] = np.arange(1, keep.sum() + 1, dtype=np.int32)
     lut = np.r_[0, new_id[root]].astype(np.int32)
     return lut[seg], top_rc[keep], top_value[keep], int(n - keep.sum())
+
+
+#: the coverage score (:func:`coverage_score`): canopy farther than this many crown spacings
+#: from every tree is uncovered (on a square grid every crown cell lies within 0.71 s of its
+#: own tree, on a triangular one within 0.58 s; a missed tree leaves a gap of about 1 s) ...
+_VOID_DISTANCE = 0.7
+#: ... counted as a gap when a connected area of it covers this many squared spacings ...
+_VOID_AREA = 0.02
+#: ... on a copy of the CHM of cells of about this many metres, farther than one spacing
+#: from its edges (trees beyond the edge are not in it)
+_VOID_CELL = 0.5
+#: ... and two trees closer than this many spacings are one crown split in two ...
+_CLOSE_DISTANCE = 0.5
+#: ... which weighs half a gap (chosen on the plantation family's tuning scenes, session 19)
+_CLOSE_WEIGHT = 0.5
+#: another smoothing scale replaces ``smoothing_scale`` only when its coverage score is lower
+#: by more than this fraction of ``smoothing_scale``'s (in a poor scene every scale leaves
+#: many gaps, and small differences between them are noise)
+_CHOICE_MARGIN = 0.2
+
+
+def parse_smoothing_choices(spec) -> Tuple[float, ...]:
+    """``PouringParams.smoothing_choices`` from a comma list such as ``"0.09, 0.1, 0.11, 0.12"``.
+
+    Parameters
+    ----------
+    spec : str or sequence of float
+        Empty (or None): no choice, ``smoothing_scale`` alone.
+
+    Returns
+    -------
+    tuple of float
+        Sorted and unique.
+
+    Raises
+    ------
+    InputError
+        For an item that is not a number in (0, 1], or more than 8 items.
+
+    Examples
+    --------
+    >>> parse_smoothing_choices("0.12, 0.1,0.1")
+    (0.1, 0.12)
+    """
+    if spec is None:
+        return ()
+    items = ([t.strip() for t in spec.replace(";", ",").split(",") if t.strip()]
+             if isinstance(spec, str) else list(spec))
+    out = set()
+    for t in items:
+        try:
+            k = float(t)
+        except (TypeError, ValueError):
+            k = math.nan
+        if not 0 < k <= 1:
+            raise InputError(
+                f"SMOOTHING_CHOICES: {t!r} is not a fraction of the crown spacing in (0, 1]. "
+                "Give a comma list such as 0.09, 0.1, 0.11, 0.12, or leave it empty to use "
+                "SMOOTHING_SCALE alone.")
+        out.add(k)
+    if len(out) > 8:
+        raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most 8 (each one "
+                         "runs the whole detection).")
+    return tuple(sorted(out))
+
+
+def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
+                   min_height: float = 3.5) -> float:
+    """How badly a detection covers its canopy: gaps plus half the split crowns (lower is better).
+
+    A gap is a connected area of canopy (CHM at or above ``min_height``, on
+    a copy of about 0.5 m cells, more than one ``spacing`` inside the
+    raster) farther than 0.7 ``spacing`` from every tree and of at least
+    0.02 ``spacing**2``: a tree missed there, whose neighbours are a
+    spacing away.  A split crown is a tree whose nearest tree is closer than
+    0.5 ``spacing``.  No reference is needed, so the score can choose
+    between detections of the same canopy (``PouringParams.smoothing_choices``).
+
+    Parameters
+    ----------
+    det : TreeDetection
+        Trees detected on ``chm`` (its grid, metres).
+    chm : ndarray of shape ``det.grid.shape``
+        Canopy height (m), NaN = nodata.
+    spacing : float
+        Crown spacing (m).
+    min_height : float
+
+    Returns
+    -------
+    float
+        ``gaps + 0.5 * split_crowns``.
+    """
+    from scipy import ndimage
+    from scipy.spatial import cKDTree
+
+    g = det.grid
+    sp = float(spacing)
+    xy = np.column_stack([det.x, det.y])
+    close = 0
+    if len(xy) > 1:
+        close = int(np.count_nonzero(cKDTree(xy).query(xy, 2)[0][:, 1] < _CLOSE_DISTANCE * sp))
+    step = max(1, int(round(_VOID_CELL / g.cell)))
+    c = np.asarray(chm)[::step, ::step]
+    with np.errstate(invalid="ignore"):
+        rows, cols = np.nonzero(c >= min_height)
+    px = g.xmin + (cols * step + 0.5) * g.cell
+    py = g.ymax - (rows * step + 0.5) * g.cell
+    x1, y0 = g.xmin + g.width * g.cell, g.ymax - g.height * g.cell
+    inner = (px > g.xmin + sp) & (px < x1 - sp) & (py < g.ymax - sp) & (py > y0 + sp)
+    if len(xy):
+        far = cKDTree(xy).query(np.column_stack([px, py]))[0] > _VOID_DISTANCE * sp
+    else:
+        far = np.ones(len(px), dtype=bool)
+    void = np.zeros(c.shape, dtype=bool)
+    void[rows[inner & far], cols[inner & far]] = True
+    lab, n = ndimage.label(void)
+    gaps = 0
+    if n:
+        area = np.bincount(lab.ravel(), minlength=n + 1)[1:] * (step * g.cell) ** 2
+        gaps = int(np.count_nonzero(area >= _VOID_AREA * sp * sp))
+    return gaps + _CLOSE_WEIGHT * close
+
+
+def _choose_smoothing(chm, grid, params, scale, dtm, mon):
+    """:func:`detect_trees` at ``smoothing_scale`` and each of ``smoothing_choices``: the one
+    kept (``smoothing_scale``'s unless another covers the canopy clearly better)."""
+    base_k = float(params.smoothing_scale)
+    ks = [base_k] + sorted({float(k) for k in params.smoothing_choices} - {base_k})
+    base = best = None
+    for i, k in enumerate(ks):
+        sc = replace(scale, smoothing_scale=k)
+        det = detect_trees(chm, grid, replace(params, smoothing_scale=k, crown_scale=sc),
+                           mon.sub(i / len(ks), (i + 1) / len(ks)), dtm=dtm)
+        score = coverage_score(det, chm, scale.spacing, params.min_height)
+        if base is None:
+            base = (score, det)
+        elif best is None or (score, abs(k - base_k), k) < best[0]:
+            best = ((score, abs(k - base_k), k), det)
+        del det
+    mon.report(1.0)
+    if best is not None and best[0][0] < base[0] and best[0][0] <= (1 - _CHOICE_MARGIN) * base[0]:
+        return best[1]
+    return base[1]
 
 
 def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
