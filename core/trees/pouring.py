@@ -305,6 +305,8 @@ class PouringParams:
 
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
+        if isinstance(self.smoothing_choices, (list, np.ndarray)):      # any sequence, kept as a tuple
+            object.__setattr__(self, "smoothing_choices", tuple(self.smoothing_choices))
         checks = [
             (self.smoothing_window >= 0 and math.isfinite(self.smoothing_window),
              "SMOOTHING_SIZE must be 0 (automatic) or a window in metres, e.g. 2.75"),
