@@ -463,8 +463,9 @@ palminventory: >-
   0.5 <i>s</i> to another (a crown split in two, counted half). No reference trees are needed. Crowns
   much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
   plantation: on fresh validation scenes the choice raised 7 of 192 and lowered none. The log reports
-  the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale runs the detection once more (about 0.2 s
-  per hectare).</dd><dt>Top window as a fraction of the crown spacing
+  the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale runs the detection once more: 2.6-3.4 times
+  the detection's time, about an eighth of the inventory's on an unclassified cloud
+  (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
   times <i>s(h)</i> at its height. 0: use the fixed radius.</dd><dt>Shape merging (SHAPE_MERGE,
   MAX_ELONGATION, SHAPE_MERGE_PROMINENCE; advanced, default 1.4, 1.5 and 2 m)</dt><dd>A top less than
