@@ -1,7 +1,8 @@
 """Trees: canopy height models, detection by pouring, the palm inventory, matching.
 
 - :mod:`.chm`: :func:`canopy_height_model` (DTM, DSM, CHM);
-- :mod:`.pouring`: :func:`detect_trees` (pouring with ray-based crown correction);
+- :mod:`.pouring`: :func:`detect_trees` (pouring with ray-based crown correction) and
+  :func:`coverage_score` (how well trees cover their canopy, which chooses the palms' smoothing);
 - :mod:`.lattice`: :func:`planting_lattice`, the planting grid that sets a plantation's crown spacing;
 - :mod:`.palms`: :func:`palm_inventory`, the whole chain from a cloud;
 - :mod:`.matching`: :func:`match_trees`, detection accuracy against reference trees.
@@ -44,6 +45,7 @@ from .pouring import (
     PouringParams,
     TreeDetection,
     correct_rays,
+    coverage_score,
     detect_trees,
     detect_trees_raster,
     pour,
@@ -59,6 +61,7 @@ __all__ = [
     "Lattice", "planting_lattice",
     "PalmCanopy", "PalmInventoryParams", "PalmInventoryResult", "checked_ground", "palm_canopy", "palm_canopy_cloud",
     "palm_inventory", "palm_inventory_cloud", "palm_trees",
-    "PALM_PARAMS", "PouringParams", "TreeDetection", "correct_rays", "detect_trees", "detect_trees_raster", "pour",
+    "PALM_PARAMS", "PouringParams", "TreeDetection", "correct_rays", "coverage_score", "detect_trees",
+    "detect_trees_raster", "pour",
     "smooth_chm", "smoothing_sigma",
 ]

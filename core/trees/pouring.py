@@ -121,6 +121,8 @@ __all__ = [
     "CrownScale",
     "estimate_crown_scale",
     "blob_markers",
+    "coverage_score",
+    "parse_smoothing_choices",
     "TreeDetection",
     "smooth_chm",
     "smoothing_sigma",
