@@ -431,8 +431,9 @@ class CrownScale:
     smoothing_scale : float
         The smoothing scale chosen for this canopy from
         ``PouringParams.smoothing_choices`` (a fraction of ``spacing``), NaN
-        when none was chosen.  A detection handed this scale uses it and
-        does not choose again.
+        when none was chosen.  A detection with ``smoothing_choices`` that is
+        handed this scale (``PouringParams.crown_scale``) uses it and does
+        not choose again.
     """
 
     spacing: float
@@ -2024,8 +2025,8 @@ _CLOSE_DISTANCE = 0.5
 #: ... which weighs half a gap (chosen on the plantation family's tuning scenes, session 19)
 _CLOSE_WEIGHT = 0.5
 #: another smoothing scale replaces ``smoothing_scale`` only when its coverage score is lower
-#: by more than this fraction of ``smoothing_scale``'s (in a poor scene every scale leaves
-#: many gaps, and small differences between them are noise)
+#: by this fraction of ``smoothing_scale``'s or more (in a poor scene every scale leaves many
+#: gaps, and small differences between them are noise)
 _CHOICE_MARGIN = 0.2
 
 
