@@ -24,26 +24,19 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
-import sys
 import time
 from dataclasses import replace
 
 import numpy as np
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                ".build", "plugins"))
+from _palm_runs import family_scene, scene_options
 
 
 def main(argv=None):
     from grove import core
-    from grove.synthetic import make_plantation, plantation_member
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--members", default="touching,mixed,spear_visible")
-    ap.add_argument("--density", type=float, default=150.0)
-    ap.add_argument("--repeat", type=int, default=3)
+    scene_options(ap, "touching,mixed,spear_visible", 150.0)
     ap.add_argument("--size", type=float, default=72.0, help="side of the square scene (m)")
     ap.add_argument("--unclassified", action="store_true",
                     help="no ground classes: the chain runs the cloth and the terrain check too")
@@ -55,10 +48,7 @@ def main(argv=None):
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
     warm = True
     for member in a.members.split(","):
-        scene = make_plantation(plantation_member(member, 300, density=a.density, size=a.size), seed=300)
-        xyz = scene.xyz - scene.origin
-        cls = (np.zeros(len(scene), np.uint8) if a.unclassified
-               else np.where(scene.labels == 2, 2, 1).astype(np.uint8))
+        scene, xyz, cls = family_scene(member, a.density, a.size, classified=not a.unclassified)
         t = scene.truth.trees
         ref = np.c_[t["x"], t["y"]]
         if warm:

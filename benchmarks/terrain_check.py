@@ -23,25 +23,18 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
-import sys
 import time
 
 import numpy as np
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                ".build", "plugins"))
+from _palm_runs import family_scene, scene_options
 
 
 def main(argv=None):
     from grove import core
-    from grove.synthetic import make_plantation, plantation_member
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--members", default="steep,touching,undergrowth")
-    ap.add_argument("--density", type=float, default=60.0)
-    ap.add_argument("--repeat", type=int, default=3)
+    scene_options(ap, "steep,touching,undergrowth", 60.0)
     a = ap.parse_args(argv)
     variants = {"cloth": core.PalmInventoryParams(terrain_check=False),
                 "checked": core.PalmInventoryParams()}
@@ -50,8 +43,7 @@ def main(argv=None):
     print("|---|---:|---:|---:|---:|---:|---:|")
     warm = True
     for member in a.members.split(","):
-        scene = make_plantation(plantation_member(member, 300, density=a.density, size=72.0), seed=300)
-        xyz, cls = scene.xyz - scene.origin, np.zeros(len(scene), np.uint8)
+        scene, xyz, cls = family_scene(member, a.density)
         t = scene.truth.trees
         ref, ref_h = np.c_[t["x"], t["y"]], np.asarray(t["height"], float)
         if warm:

@@ -138,6 +138,22 @@ def cancelling_feedback():
     return CancellingFeedback.make
 
 
+@pytest.fixture
+def info_log():
+    """A QgsProcessingFeedback that keeps every ``pushInfo`` line in ``.lines``."""
+    from qgis.core import QgsProcessingFeedback
+
+    class Log(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.lines = []
+
+        def pushInfo(self, info):  # noqa: N802 (Qt API)
+            self.lines.append(info)
+
+    return Log()
+
+
 #: files whose tests are slow as a whole: Dask clusters, the official CSF library on the
 #: ISPRS samples, large cancel inputs, classifier training, compiled-against-numpy runs on
 #: millions of points, German runs through qgis_process, LAZ layer copies of large files

@@ -112,23 +112,13 @@ def test_crown_scale_uses_the_grid_of_young_palms():
     assert math.isnan(without.lattice_spacing)
 
 
-def test_pouringtrees_reports_the_grid(tmp_path, run_alg):
-    from qgis.core import QgsProcessingFeedback
-
-    class Log(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.lines = []
-
-        def pushInfo(self, info):  # noqa: N802 (Qt API)
-            self.lines.append(info)
-
+def test_pouringtrees_reports_the_grid(tmp_path, run_alg, info_log):
     rng = np.random.default_rng(8)
     size = 80.0
     chm = _crowns(_grid_points(8.0, 8.0, 10.0, size, rng), size, rng, radius=3.5).astype(np.float32)
     g = core.GridSpec(500000.0, 5400000.0 + size, CELL, chm.shape[1], chm.shape[0])
     src = core.io.write_height_raster(str(tmp_path / "grid.tif"), chm, g, "EPSG:32632")
-    log = Log()
+    log = info_log
     res = run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "TOP_WINDOW": 0.25,
                                          "OUTPUT_TREES": str(tmp_path / "t.gpkg")}, feedback=log)
     grid = [line for line in log.lines if "planting grid" in line]

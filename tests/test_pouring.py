@@ -661,22 +661,12 @@ def test_smoothing_choices_that_are_no_fractions_are_refused_by_name(tmp_path, r
     assert not out.exists() and open(src, "rb").read() == before
 
 
-def test_algorithm_smoothing_choices_are_logged_and_reported(tmp_path, run_alg):
+def test_algorithm_smoothing_choices_are_logged_and_reported(tmp_path, run_alg, info_log):
     """grove:pouringtrees with the palm inventory's choices: the scale chosen is in the log and
     SMOOTHING_USED is its window."""
-    from qgis.core import QgsProcessingFeedback
-
-    class Log(QgsProcessingFeedback):
-        def __init__(self):
-            super().__init__()
-            self.lines = []
-
-        def pushInfo(self, info):  # noqa: N802 (Qt API)
-            self.lines.append(info)
-
     chm, g, ref = _palm_grid()
     src = write_chm(tmp_path / "chm.tif", chm, g)
-    feedback = Log()
+    feedback = info_log
     res = run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "SMOOTHING_SCALE": 0.12,
                                          "SMOOTHING_CHOICES": "0.09,0.1,0.11", "MARKER_SCALE": 0.28,
                                          "OUTPUT_TREES": str(tmp_path / "t.gpkg")}, feedback=feedback)
