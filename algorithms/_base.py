@@ -435,5 +435,6 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
                                       "(a spacing of {1:.2f} m).").format(lattice ** 2, lattice))
         chosen = getattr(scale, "smoothing_scale", float("nan"))
         if chosen == chosen:
-            feedback.pushInfo(self.tr("Smoothing chosen from SMOOTHING_CHOICES: sigma {0:g} crown "
-                                      "spacings ({1:.2f} m).").format(chosen, chosen * scale.spacing))
+            feedback.pushInfo(self.tr("Smoothing chosen per scene (SMOOTHING_SCALE against "
+                                      "SMOOTHING_CHOICES): sigma {0:g} crown spacings ({1:.2f} m).").format(
+                chosen, chosen * scale.spacing))

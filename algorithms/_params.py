@@ -366,8 +366,12 @@ PALM_CELL = 0.3
 
 
 def check_smoothing(alg, feedback, pouring):
-    """Warn about a smoothing window wide enough to be an old number of pixels."""
+    """Warn about a smoothing window wide enough to be an old number of pixels; say that a fixed
+    window leaves SMOOTHING_CHOICES unused."""
     w = float(pouring.smoothing_window)
+    if w > 0 and pouring.smoothing_choices:
+        feedback.pushInfo(alg.tr("SMOOTHING_SIZE is fixed ({0:g} m): SMOOTHING_CHOICES is not used "
+                                 "(it chooses the automatic smoothing).").format(w))
     if w >= WIDE_SMOOTHING:
         alg.warn(feedback, alg.tr(
             "SMOOTHING_SIZE is {0:g} m (sigma {1:.2f} m), wide enough to merge neighbouring crowns. "

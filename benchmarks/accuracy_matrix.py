@@ -5,12 +5,15 @@ The protocol of docs/accuracy.md:
 
 * **Plantation family** (``grove.synthetic.PLANTATION_FAMILY``, 16 members) at every
   family density (``FAMILY_DENSITIES``: 30, 60, 150, 400 and 1000 points/m²) over the
-  VALIDATION seeds (104-106; the defaults were chosen on 1-3).  Each scene (72 m x 72 m)
+  VALIDATION seeds (116-118 since session 19; the defaults were chosen on 1-9 and 104-115).
+  Each scene (72 m x 72 m)
   goes through ``grove.core.palm_inventory``'s chain with the truth's ground classes
   (voxel 0.1 m, CHM 0.25 m); the CHM is then detected with
 
   - ``default``: ``PALM_PARAMS`` (``grove:palminventory``), the terrain given for the
     positions as the algorithm does;
+  - ``one_scale``: ``PALM_PARAMS`` without the smoothing choice (0.12 s alone, before
+    session 19);
   - ``fixed``: ``FIXED_PALM_PARAMS``, the palm defaults before the crown scale (20 px);
   - the lidR-style baselines of ``lidr_lmf.VARIANTS`` (``lmf(ws = 3)`` on the raw CHM
     and on 1-2 px Gaussian CHMs, ``ws = 5``, ``ws = 0.07 h + 3``).
@@ -60,8 +63,8 @@ CACHE = os.path.join(OUT, "cache")
 SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data", "trees"))
 
 #: Seeds on which the palm defaults were chosen, and the ones reported.
-TUNING_SEEDS = (1, 2, 3)
-VALIDATION_SEEDS = (104, 105, 106)
+TUNING_SEEDS = (1, 2, 3, 4, 5, 6, 7, 8, 9, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115)
+VALIDATION_SEEDS = (116, 117, 118)   # since session 19 (104-115 are tuning)
 #: Real plots used to choose the generic defaults; the others are validation.
 REAL_TUNING = ("TEAK_043", "TEAK_044", "TEAK_045", "TEAK_046", "UAS_10", "UAS_16", "UAS_21",
                "UAS_22")
@@ -359,8 +362,8 @@ def main(argv=None):
     ap.add_argument("--real", action="store_true", help="real plots only")
     ap.add_argument("--family", action="store_true", help="the plantation family only")
     ap.add_argument("--quick", action="store_true", help="3 members, 2 densities, 1 seed")
-    ap.add_argument("--seeds", default="", help="family seeds, e.g. 116,117,118 (default: the "
-                    "validation seeds 104-106)")
+    ap.add_argument("--seeds", default="", help="family seeds, e.g. 113,114,115 (default: the "
+                    "validation seeds 116-118)")
     ap.add_argument("--densities", default="", help="family densities, e.g. 30,60,150,400 "
                     "(default: all five)")
     ap.add_argument("--cells", default="1", help="real plots: CHM cells as multiples of 0.25 m, "

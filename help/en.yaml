@@ -418,7 +418,7 @@ palminventory: >-
   default 0 = automatic)</dt><dd>The canopy height model is smoothed with a Gaussian whose window of this many
   metres spans ±3 sigma: <b>sigma = window / 6</b>, the same at every resolution. <b>0 (default):
   automatic</b>, sigma = SMOOTHING_SCALE (0.12) times the crown spacing, e.g. 0.9 m for palms 8 m
-  apart; the window used is reported (SMOOTHING_USED, m). A number fixes it (5 m, sigma 0.83 m, is
+  apart, or the scale SMOOTHING_CHOICES picks (below); the window used is reported (SMOOTHING_USED, m). A number fixes it (5 m, sigma 0.83 m, is
   the paper's palm setting of 20 px at 0.25 m); a window of one cell or less = no smoothing.
   Smoothing removes the small maxima of fronds; too much merges neighbouring palms.</dd><dt>Minimum
   tree height (m, default 3.5)</dt><dd>Lower maxima are no trees, and crowns stop at this height, except the low crowns of LOW_TOP_DEPTH (below).</dd><dt>Maximum
@@ -462,7 +462,7 @@ palminventory: >-
   flaws: canopy farther than 0.7 <i>s</i> from every palm (a palm missed there) and palms closer than
   0.5 <i>s</i> to another (a crown split in two, counted half). No reference trees are needed. Crowns
   much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
-  plantation: on fresh validation scenes the choice raised 7 of 192 and lowered none. The log reports
+  plantation: on 240 fresh validation scenes the choice raised 10 and lowered none. The log reports
   the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale runs the detection once more: 2.6-3.4 times
   the detection's time, about an eighth of the inventory's on an unclassified cloud
   (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
@@ -506,8 +506,9 @@ palminventory: >-
   is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (m).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
-  the median scene and 0.91 in the worst (interlocking crowns at 30 points/m²); 98 % of the scenes
-  reach 0.95. Median position error 0.17 m, median height error 0.15 m. The palm values are
+  the median scene and 0.93 in the worst (a plantation with gaps and broadleaf trees); 97 % of the scenes
+  reach 0.95. Earlier sets of such scenes went down to 0.79-0.82 where crowns of 9-11 m interlock at
+  1.33 times their spacing. Median position error 0.17 m, median height error 0.14 m. The palm values are
   not for forests: use grove:pouringtrees there. See docs/accuracy.md.</p><p>Reference: Kattenborn,
   T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single palm tree detection in plantations
   using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.</p>

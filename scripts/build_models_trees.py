@@ -191,6 +191,7 @@ def _chm_and_pouring_children(b, source_child, dsm_classes, y0):
         "SMOOTHING_SIZE": Src.fromModelParameter("SMOOTHING_SIZE"),
         "MIN_HEIGHT": Src.fromModelParameter("MIN_HEIGHT"),
         "RAY_CORRECTION": Src.fromStaticValue(PALM_PARAMS.ray_correction),
+        "SMOOTHING_CHOICES": Src.fromStaticValue(", ".join(f"{k:g}" for k in PALM_PARAMS.smoothing_choices)),
     })
     b.child("grove:pouringtrees", "Detect trees by pouring", 420.0, y0 + 150.0, pouring,
             {"Palms": ("OUTPUT_TREES", "Palms"), "Crowns": ("OUTPUT_CROWNS", "Crowns")})

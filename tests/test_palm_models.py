@@ -52,6 +52,11 @@ def _assert_palm_pouring(model):
         if name in ("SMOOTHING_SIZE", "MIN_HEIGHT"):
             continue
         assert _source(model, "Detect trees by pouring", name).staticValue() == PALM_DEFAULTS[name], name
+    # and the smoothing choice, a list parameter outside POURING_NAMES
+    from grove.core.trees.pouring import parse_smoothing_choices
+
+    choices = _source(model, "Detect trees by pouring", "SMOOTHING_CHOICES").staticValue()
+    assert parse_smoothing_choices(choices) == PALM_PARAMS.smoothing_choices
     assert _source(model, "Detect trees by pouring", "RAY_CORRECTION").staticValue() \
         == PALM_PARAMS.ray_correction
     for name in ("SMOOTHING_SIZE", "MIN_HEIGHT"):      # model parameters with the palm defaults

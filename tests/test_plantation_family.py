@@ -144,9 +144,11 @@ def test_terrain_on_is_the_models_own_dtm_step_and_the_ramp_raises_by_hand():
 
 
 def test_the_smoothing_is_chosen_per_scene_where_one_scale_loses_palms():
-    """Interlocking crowns (seed 314, 60 points/m²): at sigma 0.12 s three palms go missing or
-    split, 0.11 s covers the canopy better, and the choice needs no reference trees.
-    Measured: MA 0.974 with 0.12 alone (SMOOTHING_CHOICES empty), 0.991 with the choice."""
+    """Interlocking crowns (seed 314, 60 points/m², 116 trees): at sigma 0.12 s two trees go
+    missing and one detection is a commission; 0.09-0.11 s cover the canopy better (coverage
+    scores 1 against 2), 0.11 wins the tie as the nearest to 0.12, and the choice needs no
+    reference trees.  Measured: 114 of 116 matched, MA 0.974, with 0.12 alone
+    (SMOOTHING_CHOICES empty); 115 of 116 and no commission, MA 0.991, with the choice."""
     from dataclasses import replace
 
     one = core.PalmInventoryParams(pouring=replace(core.PALM_PARAMS, smoothing_choices=()))
@@ -164,7 +166,9 @@ def test_the_smoothing_is_chosen_per_scene_where_one_scale_loses_palms():
     assert chosen[0].crown_scale.smoothing_scale == 0.11
     s = chosen[0].crown_scale.spacing
     assert chosen[0].smoothing_window_used == pytest.approx(6 * 0.11 * s)
-    assert single[1].mapping_accuracy < 0.98 <= 0.99 <= chosen[1].mapping_accuracy
+    counts = [(m.n_reference, m.n_detected, m.detected) for m in (single[1], chosen[1])]
+    assert counts[1] == (116, 115, 115)                           # one omission, no commission
+    assert counts[0][2] < counts[1][2] and single[1].mapping_accuracy < chosen[1].mapping_accuracy - 0.01
     # handed the chosen scale (as the tiles hand on the estate's), a detection uses it directly
     from grove.core.trees import pouring
 

@@ -662,8 +662,9 @@ def test_smoothing_choices_that_are_no_fractions_are_refused_by_name(tmp_path, r
 
 
 def test_algorithm_smoothing_choices_are_logged_and_reported(tmp_path, run_alg, info_log):
-    """grove:pouringtrees with the palm inventory's choices: the scale chosen is in the log and
-    SMOOTHING_USED is its window."""
+    """grove:pouringtrees with the palm inventory's choices: the scale used is in the log and
+    SMOOTHING_USED is its window.  On these evenly spaced crowns every scale covers the canopy
+    (coverage score 0), so SMOOTHING_SCALE (0.12) is kept."""
     chm, g, ref = _palm_grid()
     src = write_chm(tmp_path / "chm.tif", chm, g)
     feedback = info_log
@@ -673,8 +674,9 @@ def test_algorithm_smoothing_choices_are_logged_and_reported(tmp_path, run_alg, 
     log = "\n".join(feedback.lines)
     det = core.detect_trees(chm, g, replace(core.PouringParams(), smoothing_window=0.0, smoothing_scale=0.12,
                                             smoothing_choices=(0.09, 0.1, 0.11), marker_scale=0.28))
-    k = det.crown_scale.smoothing_scale
-    assert f"Smoothing chosen from SMOOTHING_CHOICES: sigma {k:g} crown spacings" in log
+    assert det.crown_scale.smoothing_scale == 0.12
+    assert "Smoothing chosen per scene (SMOOTHING_SCALE against SMOOTHING_CHOICES): sigma 0.12 crown " \
+           "spacings" in log
     assert res["SMOOTHING_USED"] == pytest.approx(det.smoothing_window_used)
     assert res["TREE_COUNT"] == len(det) == len(ref)
 
@@ -933,3 +935,42 @@ def test_smoothing_choices_are_parsed_and_refused_by_name():
         parse_smoothing_choices(",".join(str(0.05 + 0.01 * i) for i in range(9)))
     with pytest.raises(core.InputError, match="SMOOTHING_CHOICES"):
         core.PouringParams(smoothing_choices=(0.1, 2.0))
+
+
+@pytest.mark.parametrize("scores, chosen", [
+    ({0.12: 10.0, 0.09: 8.0, 0.1: 9.0, 0.11: 9.0}, 0.09),     # 20 % fewer flaws: replaced
+    ({0.12: 10.0, 0.09: 8.5, 0.1: 8.5, 0.11: 8.5}, 0.12),     # 15 % fewer: SMOOTHING_SCALE kept
+    ({0.12: 5.0, 0.09: 3.0, 0.1: 2.0, 0.11: 2.0}, 0.11),      # a tie: the nearest to 0.12
+    ({0.12: 0.0, 0.09: 0.0, 0.1: 0.0, 0.11: 0.0}, 0.12),      # nothing to gain
+    ({0.12: 1.0, 0.09: 0.0, 0.1: 1.0, 0.11: 1.0}, 0.09),      # one gap fewer of one
+])
+def test_the_smoothing_choice_follows_the_scores(monkeypatch, scores, chosen):
+    """The decision rule alone, with scripted coverage scores (the detection itself runs)."""
+    from grove.core.trees import pouring
+
+    def score(det, chm, spacing, min_height=3.5):       # the scale from the window used
+        return scores[round(det.smoothing_window_used / 6 / det.crown_scale.spacing, 2)]
+
+    monkeypatch.setattr(pouring, "coverage_score", score)
+    chm, g, _ref = _palm_grid()
+    det = core.detect_trees(chm, g, core.PALM_PARAMS)
+    assert det.crown_scale.smoothing_scale == chosen
+    assert det.smoothing_window_used == pytest.approx(6 * chosen * det.crown_scale.spacing)
+
+
+def test_smoothing_scale_itself_is_always_a_candidate(monkeypatch):
+    """SMOOTHING_SCALE 0.13, not among the choices, is tried first and kept unless beaten by 20 %."""
+    from grove.core.trees import pouring
+
+    seen = []
+
+    def score(det, chm, spacing, min_height=3.5):
+        k = round(det.smoothing_window_used / 6 / det.crown_scale.spacing, 2)
+        seen.append(k)
+        return {0.13: 4.0, 0.1: 3.5, 0.11: 3.5}[k]
+
+    monkeypatch.setattr(pouring, "coverage_score", score)
+    chm, g, _ref = _palm_grid()
+    det = core.detect_trees(chm, g, replace(core.PALM_PARAMS, smoothing_scale=0.13, smoothing_choices=(0.1, 0.11)))
+    assert seen == [0.13, 0.1, 0.11]
+    assert det.crown_scale.smoothing_scale == 0.13             # 3.5 is 12.5 % under 4: kept

@@ -394,6 +394,9 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     setters = [s for s in result.summaries.values() if s.get("crown_scale")]
     assert len(setters) == len(result.tiles)
     assert all(s["crown_scale"]["spacing"] == scale.spacing for s in setters)
+    # and the fullest tile's smoothing choice (SMOOTHING_CHOICES) with it: one smoothing everywhere
+    assert scale.smoothing_scale in trees.PALM_PARAMS.smoothing_choices
+    assert all(s["crown_scale"]["smoothing_scale"] == scale.smoothing_scale for s in setters)
     # meanwhile the other worker computed the canopies of the next two fullest tiles, which their
     # jobs used (and removed) once the scale was known
     ahead = sorted(n for n, s in result.summaries.items() if s.get("canopy_kept"))

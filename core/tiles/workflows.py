@@ -127,7 +127,8 @@ def minimum_buffer(kind: str, params) -> float:
     p = params.pouring
     s = p.default_spacing
     radius = p.max_crown_radius if p.max_crown_radius > 0 else max(3.0, s)
-    window = p.smoothing_window if p.smoothing_window > 0 else 6 * p.smoothing_scale * s
+    window = p.smoothing_window if p.smoothing_window > 0 else \
+        6 * max((p.smoothing_scale,) + tuple(p.smoothing_choices)) * s     # the widest choice
     top = p.top_window * s if p.top_window > 0 else p.top_radius
     return max(20.0, 2 * radius + 0.5 * window + top)
 
@@ -550,7 +551,12 @@ def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, 
                        model_path=model_path, chm=bool(chm))
 
     first = {}
-    estimated = params.pouring.automatic and params.pouring.crown_scale is None and bool(tiles)
+    given = params.pouring.crown_scale
+    # a given crown scale still leaves the smoothing to choose (NaN): the fullest tile chooses it
+    # for every tile, as it estimates the scale when none is given
+    estimated = params.pouring.automatic and bool(tiles) and (
+        given is None or (bool(params.pouring.smoothing_choices) and params.pouring.smoothing_window == 0
+                          and not math.isfinite(given.smoothing_scale)))
     if estimated:
         # one crown scale for the estate, so that the smoothing and the windows agree on both
         # sides of every seam: the fullest tile runs first, on its own estimate (its canopy
@@ -595,7 +601,9 @@ def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, 
         if scale is not None:
             params = replace(params, pouring=replace(params.pouring, crown_scale=scale))
             if log is not None:
-                log(f"crown spacing {scale.spacing:.2f} m ("
+                chosen = (f", smoothing {scale.smoothing_scale:g} crown spacings"
+                          if math.isfinite(scale.smoothing_scale) else "")
+                log(f"crown spacing {scale.spacing:.2f} m{chosen} ("
                     + ("kept from the first run" if kept is not None else
                        f"estimated on tile {fullest.name}") + "), used by every tile")
     jobs = [job_of(t, params) for t in tiles if t.name not in first]

@@ -138,6 +138,9 @@ __all__ = [
 
 # 8-neighbourhood: (drow, dcol)
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+#: at most this many smoothing choices (``PouringParams.smoothing_choices``; each runs the
+#: whole detection)
+_MAX_CHOICES = 8
 
 
 @dataclass(frozen=True)
@@ -176,7 +179,8 @@ class PouringParams:
         close for two crowns; ties go to the candidate nearest
         ``smoothing_scale``) replaces ``smoothing_scale`` when its score is
         lower by 20 % or more (in a poor scene every scale leaves many
-        gaps, and small differences are noise).  The choice is
+        gaps, and small differences are noise).  The choice needs an
+        estimated crown spacing (12 maxima or more) and is
         kept in the result's crown scale (``CrownScale.smoothing_scale``),
         so a crown scale handed on (tiles) hands it on too.  Default ``()``,
         ``smoothing_scale`` alone; palms ``(0.09, 0.10, 0.11, 0.12)``: no one
@@ -307,17 +311,21 @@ class PouringParams:
 
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
-        if isinstance(self.smoothing_choices, (list, np.ndarray)):      # any sequence, kept as a tuple
-            object.__setattr__(self, "smoothing_choices", tuple(self.smoothing_choices))
+        if isinstance(self.smoothing_choices, (list, tuple, np.ndarray)):   # kept as a tuple of floats
+            try:
+                object.__setattr__(self, "smoothing_choices",
+                                   tuple(float(k) for k in self.smoothing_choices))
+            except (TypeError, ValueError):
+                pass                                      # refused below, by name
         checks = [
             (self.smoothing_window >= 0 and math.isfinite(self.smoothing_window),
              "SMOOTHING_SIZE must be 0 (automatic) or a window in metres, e.g. 2.75"),
             (0 < self.smoothing_scale <= 1,
              "SMOOTHING_SCALE must be a fraction of the crown spacing in (0, 1], e.g. 0.08"),
-            (isinstance(self.smoothing_choices, tuple) and len(self.smoothing_choices) <= 8
-             and all(isinstance(k, (int, float)) and 0 < k <= 1 for k in self.smoothing_choices),
-             "SMOOTHING_CHOICES must be at most 8 fractions of the crown spacing in (0, 1], "
-             "e.g. 0.09, 0.1, 0.11, 0.12 (empty: SMOOTHING_SCALE alone)"),
+            (isinstance(self.smoothing_choices, tuple) and len(self.smoothing_choices) <= _MAX_CHOICES
+             and all(isinstance(k, float) and 0 < k <= 1 for k in self.smoothing_choices),
+             f"SMOOTHING_CHOICES must be at most {_MAX_CHOICES} fractions of the crown spacing in "
+             "(0, 1], e.g. 0.09, 0.1, 0.11, 0.12 (empty: SMOOTHING_SCALE alone)"),
             (0.05 <= self.scale_kappa <= 0.5,
              "SCALE_KAPPA must be in 0.05-0.5, e.g. 0.18"),
             (self.crown_scale is None or isinstance(self.crown_scale, CrownScale),
@@ -383,7 +391,7 @@ class PouringParams:
 #: 13 the prominence merge refuses them too (docs/accuracy.md).  Since session 19 the
 #: smoothing is chosen per scene among 0.09-0.12 spacings (``smoothing_choices``): 0.12 unless
 #: another covers the canopy with 20 % fewer gaps and split crowns (validation seeds 116-118:
-#: 7 scenes up, none down; the independent palms' worst 0.951 -> 0.959).
+#: 10 of 240 scenes up, none down; the independent palms' worst 0.951 -> 0.959).
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
@@ -429,9 +437,10 @@ class CrownScale:
         (:func:`~grove.core.trees.lattice.planting_lattice`), NaN when the
         canopy shows no grid.
     smoothing_scale : float
-        The smoothing scale chosen for this canopy from
-        ``PouringParams.smoothing_choices`` (a fraction of ``spacing``), NaN
-        when none was chosen.  A detection with ``smoothing_choices`` that is
+        The smoothing scale a detection with ``PouringParams.smoothing_choices``
+        used on this canopy (a fraction of ``spacing``): ``smoothing_scale``
+        itself when no choice covered the canopy better, NaN when no choice
+        was made.  A detection with ``smoothing_choices`` that is
         handed this scale (``PouringParams.crown_scale``) uses it and does
         not choose again.
     """
@@ -1811,7 +1820,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             chm, grid, params.min_height, params.scale_kappa, mon.sub(0.0, 0.08),
             blob_scale=params.marker_scale))
     if (params.smoothing_window == 0 and params.smoothing_choices and scale is not None
-            and scale.valid):
+            and scale.valid and scale.n_maxima >= _SCALE_MIN_MAXIMA):   # not on an assumed spacing
         if not math.isfinite(scale.smoothing_scale):
             return _choose_smoothing(chm, grid, params, scale, dtm, mon.sub(0.08, 1.0))
         params = replace(params, smoothing_scale=float(scale.smoothing_scale))
@@ -2069,9 +2078,9 @@ def parse_smoothing_choices(spec) -> Tuple[float, ...]:
                 "Give a comma list such as 0.09, 0.1, 0.11, 0.12, or leave it empty to use "
                 "SMOOTHING_SCALE alone.")
         out.add(k)
-    if len(out) > 8:
-        raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most 8 (each one "
-                         "runs the whole detection).")
+    if len(out) > _MAX_CHOICES:
+        raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most {_MAX_CHOICES} "
+                         "(each one runs the whole detection).")
     return tuple(sorted(out))
 
 
@@ -2096,6 +2105,8 @@ def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
     spacing : float
         Crown spacing (m).
     min_height : float
+        Lowest canopy (m) that should hold a tree, as the detection's
+        ``min_height``.
 
     Returns
     -------
