@@ -423,6 +423,14 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
         if feedback is not None:
             feedback.pushWarning(message) if hasattr(feedback, "pushWarning") else feedback.reportError(message)
 
+    def report_low_vegetation(self, feedback, params, count):
+        """Log how many points the orchard map's low-vegetation rule counted as ground."""
+        if params.min_obstacle_height_used > 0:
+            feedback.pushInfo(self.tr(
+                "Low vegetation: {0} off-ground points with nothing {1:g} m high within {2:g} m "
+                "counted as ground (MIN_OBSTACLE_HEIGHT; 0 turns this off).").format(
+                count, params.min_obstacle_height_used, params.obstacle_radius))
+
     def report_crown_scale(self, feedback, scale, text=None):
         """Log the crown spacing a detection used (and the planting grid, when that set it)."""
         if scale is None:

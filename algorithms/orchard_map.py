@@ -81,11 +81,7 @@ class OrchardMapAlgorithm(GroveAlgorithm):
             feedback.pushInfo(self.tr(
                 "The site's mean tilt of {0:.1f} % was removed before the cloth simulations.").format(
                 100 * result.tilt))
-        if params.min_obstacle_height_used > 0:
-            feedback.pushInfo(self.tr(
-                "Low vegetation: {0} off-ground points with nothing {1:g} m high within {2:g} m "
-                "counted as ground (MIN_OBSTACLE_HEIGHT; 0 turns this off).").format(
-                result.low_vegetation, params.min_obstacle_height_used, params.obstacle_radius))
+        self.report_low_vegetation(feedback, params, result.low_vegetation)
         mon.check()
         with io.all_or_nothing() as written:
             results = write_map_outputs(self, result.map, out, counts, ros, free_t, occ_t, context,

@@ -94,6 +94,7 @@ class OrchardMapTilesAlgorithm(GroveAlgorithm):
         result = tiles.orchard_map_tiles(inputs, folder, params, tile_size=tile_size, buffer=buffer,
                                          cluster=cluster, output=out, counts=counts, ros=ros,
                                          progress=self.monitor(feedback), log=logger(feedback))
+        self.report_low_vegetation(feedback, params, result.extra["low_vegetation"])
         p = result.extra["prior"]
         feedback.pushInfo(self.tr("{0} tiles; {1} observed cells; prior Beta({2:.4g}, {3:.4g}) over "
                                   "the whole area.").format(len(result.tiles), result.extra["cells"],

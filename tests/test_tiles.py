@@ -358,6 +358,11 @@ def test_orchard_tiles_with_low_vegetation_equal_the_single_cloud(scenes, client
     # measured: 121,128 of the 164,278 points the cloths called off-ground made ground
     assert single.low_vegetation > 100_000
     assert int(off.map.k.sum()) - int(single.map.k.sum()) == single.low_vegetation
+    # the tiles' cores count the same points to within one in 10^5 (measured 121,129 against
+    # 121,128 with every cell's k the same below: a point ground either way, which one cloth
+    # already called ground and the other left to the rule), and those points are ground
+    assert abs(result.extra["low_vegetation"] - single.low_vegetation) <= single.low_vegetation // 100_000
+    assert int(single.low.sum()) == single.low_vegetation and not (single.low & ~single.ground).any()
     k_same, cells = raster_agreement(single.map.k.astype(float), single.map.grid,
                                      result.outputs["counts"], band=2)
     # measured: every cell's k the same, 346,080 cells in 12 tiles

@@ -641,6 +641,9 @@ class OrchardMapResult:
     low_vegetation : int
         Points the cloths called off-ground that the low-vegetation rule
         (``OrchardMapParams.min_obstacle_height``) counted as ground.
+    low : ndarray of bool, shape (N,) or (0,)
+        Those points (empty when the rule is off), so that a tile can count
+        the ones of its core.
     """
 
     map: OccupancyMap
@@ -653,6 +656,7 @@ class OrchardMapResult:
     timings: dict = field(default_factory=dict)
     tilt: float = 0.0
     low_vegetation: int = 0
+    low: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
 
 
 def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapParams = OrchardMapParams(),
@@ -875,14 +879,14 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         ground_kept &= ~under
         del under
     n_low = 0
+    low_kept = None
     if low_veg > 0:
         mon.check()
-        low = _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
-                              grid, low_veg, params.obstacle_radius)
-        low &= ~ground_kept
-        n_low = int(np.count_nonzero(low))
-        ground_kept |= low
-        del low
+        low_kept = _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
+                                   grid, low_veg, params.obstacle_radius)
+        low_kept &= ~ground_kept
+        n_low = int(np.count_nonzero(low_kept))
+        ground_kept |= low_kept
     h_kept = None
     counter.add_cells(flat, inside, ~ground_kept)
     del flat, inside
@@ -899,6 +903,11 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         counted = keep_use
     ground = np.zeros(n_all, dtype=bool)
     ground[counted] = ground_kept
+    low = np.zeros(0, dtype=bool)
+    if low_kept is not None:
+        low = np.zeros(n_all, dtype=bool)
+        low[counted] = low_kept
+        del low_kept
     kept = counted
     height = np.empty(0, dtype=np.float32)
     if keep_heights:
@@ -924,7 +933,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
     mon.report(1.0)
     tilt = math.hypot(*plane) if plane is not None else 0.0
     return OrchardMapResult(omap, kept, ground, counted, height, below, above, timings, tilt,
-                            low_vegetation=n_low)
+                            low_vegetation=n_low, low=low)
 
 
 def orchard_cloud(cloud: PointCloud, result: OrchardMapResult) -> PointCloud:

@@ -262,7 +262,8 @@ class OrchardJob(_Job):
             n=int(n.sum(dtype=np.int64)), k=int(k.sum(dtype=np.int64)),
             counted=int(np.count_nonzero(counted)),
             ground=int(np.count_nonzero(result.ground & own)),
-            removed=int(np.count_nonzero(own & ~result.counted & ~ignore)))
+            removed=int(np.count_nonzero(own & ~result.counted & ~ignore)),
+            low_vegetation=int(np.count_nonzero(result.low & own)) if result.low.size else 0)
         _save_npz(self.paths["counts_npz"], n=n, k=k, n_halo=n_halo, k_halo=k_halo,
                   grid=np.array([grid.xmin, grid.ymax, grid.cell, grid.width, grid.height]))
         return summary

@@ -444,7 +444,7 @@ def orchard_map_tiles(inputs, folder: str, params=None, tile_size: float = 0.0,
                   (params.cell_size, params.fine_resolution), mon.sub(0.02, 1.0), log, paths, after,
                   catalog.crs)
     result.extra.update(counted=result.total("counted"), removed=result.total("removed"),
-                        ground=result.total("ground"))
+                        ground=result.total("ground"), low_vegetation=result.total("low_vegetation"))
     return result
 
 
