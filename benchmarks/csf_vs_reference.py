@@ -44,6 +44,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import paper_recipe  # noqa: E402  (scripts/paper_recipe.py: quiet_stdout for the official CSF)
+
 OUT = os.path.join(HERE, "out")
 ISPRS = os.path.join(ROOT, "tests", "data", "isprs")
 
@@ -75,20 +78,12 @@ def run_official(xyz: np.ndarray, res, rigidness, threshold, smoothing, time_ste
     c.params.time_step = float(time_step)
     c.params.class_threshold = float(threshold)
     c.params.interations = int(iterations)
-    devnull = os.open(os.devnull, os.O_WRONLY)   # the library prints progress
-    saved = os.dup(1)
-    try:
-        sys.stdout.flush()
-        os.dup2(devnull, 1)
+    with paper_recipe.quiet_stdout():             # the library prints progress
         t0 = time.perf_counter()
         c.setPointCloud(np.ascontiguousarray(xyz, dtype=np.float64))
         ground, off = CSF.VecInt(), CSF.VecInt()
         c.do_filtering(ground, off, False)
         seconds = time.perf_counter() - t0
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(devnull)
     mask = np.zeros(len(xyz), dtype=bool)
     mask[np.fromiter(ground, dtype=np.int64, count=len(ground))] = True
     return mask, seconds
