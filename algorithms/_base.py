@@ -441,8 +441,8 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
         if lattice == lattice and abs(lattice - scale.spacing) <= 1e-6 * lattice:   # the grid set it
             feedback.pushInfo(self.tr("The canopy shows a planting grid: {0:.1f} m² per tree "
                                       "(a spacing of {1:.2f} m).").format(lattice ** 2, lattice))
-        chosen = getattr(scale, "smoothing_scale", float("nan"))
-        if chosen == chosen:
+        chosen = scale.smoothing_scale
+        if chosen == chosen:                                   # NaN: no choice was made
             feedback.pushInfo(self.tr("Smoothing chosen per scene (SMOOTHING_SCALE against "
                                       "SMOOTHING_CHOICES): sigma {0:g} crown spacings ({1:.2f} m).").format(
                 chosen, chosen * scale.spacing))

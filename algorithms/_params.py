@@ -258,12 +258,14 @@ def add_pouring_parameters(alg, base=None, include=None, advanced=()):
     if include is None or "SMOOTHING_CHOICES" in include:
         from qgis.core import QgsProcessingParameterString
 
+        from ..core.trees.pouring import format_smoothing_choices
+
         choices = () if base is None else base.smoothing_choices
         alg.addParameter(_compat.set_advanced(QgsProcessingParameterString(
             "SMOOTHING_CHOICES",
             alg.tr("Automatic smoothing: scales to choose from per scene (comma list; empty = "
                    "the smoothing scale alone)"),
-            defaultValue=", ".join(f"{k:g}" for k in choices), optional=True)))
+            defaultValue=format_smoothing_choices(choices), optional=True)))
     if include is None or "RAY_CORRECTION" in include:
         alg.addParameter(_compat.set_advanced(QgsProcessingParameterBoolean(
             "RAY_CORRECTION", alg.tr("Ray-based crown correction"), defaultValue=True)))

@@ -170,6 +170,7 @@ def _voxel_child(b):
 def _chm_and_pouring_children(b, source_child, dsm_classes, y0):
     from grove.algorithms._params import POURING_PARAMS, pouring_defaults
     from grove.core.trees import PALM_PARAMS
+    from grove.core.trees.pouring import format_smoothing_choices
     from qgis.core import QgsProcessingModelChildParameterSource as Src
 
     # every pouring parameter at the palm value: the model mirrors grove:palminventory
@@ -191,7 +192,7 @@ def _chm_and_pouring_children(b, source_child, dsm_classes, y0):
         "SMOOTHING_SIZE": Src.fromModelParameter("SMOOTHING_SIZE"),
         "MIN_HEIGHT": Src.fromModelParameter("MIN_HEIGHT"),
         "RAY_CORRECTION": Src.fromStaticValue(PALM_PARAMS.ray_correction),
-        "SMOOTHING_CHOICES": Src.fromStaticValue(", ".join(f"{k:g}" for k in PALM_PARAMS.smoothing_choices)),
+        "SMOOTHING_CHOICES": Src.fromStaticValue(format_smoothing_choices(PALM_PARAMS.smoothing_choices)),
     })
     b.child("grove:pouringtrees", "Detect trees by pouring", 420.0, y0 + 150.0, pouring,
             {"Palms": ("OUTPUT_TREES", "Palms"), "Crowns": ("OUTPUT_CROWNS", "Crowns")})

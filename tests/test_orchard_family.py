@@ -234,15 +234,13 @@ def test_fine_cloth_over_heights_on_rolling_ground():
 def _weeds_bush_post(seed=5):
     """12 x 8 m at 1500 points/m²: rough weeds 0-0.45 m over x 1-5 m (75 % cover), a 0.95 m dome
     bush (radius 0.8 m) at (8.5, 4), a 0.1 m post 1.5 m tall at (10.5, 2), bare ground elsewhere."""
+    from tilefactory import weeds_and_bushes
+
     rng = np.random.default_rng(seed)
     n = 12 * 8 * 1500
     xy = rng.uniform([0, 0], [12, 8], (n, 2))
-    z = np.zeros(n)
-    weeds = (xy[:, 0] > 1) & (xy[:, 0] < 5) & (rng.random(n) < 0.75)
-    z[weeds] = rng.uniform(0.0, 0.45, int(weeds.sum()))
-    r = np.hypot(xy[:, 0] - 8.5, xy[:, 1] - 4.0)
-    bush = r < 0.8
-    z[bush] = 0.9 * np.sqrt(1 - (r[bush] / 0.8) ** 2) + 0.05
+    z = weeds_and_bushes(np.zeros(n), (xy[:, 0] > 1) & (xy[:, 0] < 5),
+                         np.hypot(xy[:, 0] - 8.5, xy[:, 1] - 4.0), rng)
     post = (np.abs(xy[:, 0] - 10.5) < 0.05) & (np.abs(xy[:, 1] - 2.0) < 0.05)
     z[post] = rng.uniform(0, 1.5, int(post.sum()))
     z += 0.01 * rng.standard_normal(n)

@@ -54,19 +54,25 @@ def raster_agreement(single, single_grid, path, atol=0.0, band=1):
     return float(np.count_nonzero(same & data)) / max(int(np.count_nonzero(data)), 1), int(data.sum())
 
 
+def weeds_and_bushes(z, band, r, rng):
+    """In place on heights ``z`` (N,): rough weeds 0-0.45 m tall (75 % cover) where ``band``,
+    then 0.95 m dome bushes (radius 0.8 m) where the distance ``r`` (N,) to a bush centre is under
+    0.8 m (the weed and bush scenes of the orchard tests)."""
+    weeds = band & (rng.random(z.size) < 0.75)
+    z[weeds] = rng.uniform(0.0, 0.45, int(weeds.sum()))
+    bush = r < 0.8
+    z[bush] = 0.9 * np.sqrt(1 - (r[bush] / 0.8) ** 2) + 0.05
+    return z
+
+
 def weeds_orchard(size=(36.0, 24.0), density=600, seed=5, x0=500000.0, y0=5400000.0):
     """Rows of 0.95 m dome bushes (radius 0.8 m, every 6 m across, 4 m along) with rough weeds
     0-0.45 m tall (75 % cover) in the alleys between x = 1-4 m of every 6 m; ``(N, 3)`` absolute."""
     rng = np.random.default_rng(seed)
     n = int(size[0] * size[1] * density)
     xy = rng.uniform((0.0, 0.0), size, (n, 2))
-    z = np.zeros(n)
     u = xy[:, 0] % 6.0
-    weeds = (u > 1.0) & (u < 4.0) & (rng.random(n) < 0.75)
-    z[weeds] = rng.uniform(0.0, 0.45, int(weeds.sum()))
-    r = np.hypot(u - 5.0, (xy[:, 1] % 4.0) - 2.0)
-    bush = r < 0.8
-    z[bush] = 0.9 * np.sqrt(1 - (r[bush] / 0.8) ** 2) + 0.05
+    z = weeds_and_bushes(np.zeros(n), (u > 1.0) & (u < 4.0), np.hypot(u - 5.0, (xy[:, 1] % 4.0) - 2.0), rng)
     z += 100.0 + 0.01 * rng.standard_normal(n)
     return np.column_stack([xy[:, 0] + x0, xy[:, 1] + y0, z])
 

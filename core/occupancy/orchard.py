@@ -320,7 +320,7 @@ def _low_vegetation(flat: np.ndarray, inside: np.ndarray, height: np.ndarray, gr
         return out
     out = np.zeros(n, dtype=bool)
 
-    def work(s):
+    def work(s):          # an outside point's index is never read (the kernels' contract too)
         e = min(s + _CHUNK, n)
         ins = inside[s:e]
         o = out[s:e]
@@ -638,12 +638,12 @@ class OrchardMapResult:
         The mean tilt removed before the cloth simulations (rise over run,
         e.g. 0.17 for 17 %; 0 when none was: ``detrend`` off or a tilt
         under 2 %).
-    low_vegetation : int
-        Points the cloths called off-ground that the low-vegetation rule
-        (``OrchardMapParams.min_obstacle_height``) counted as ground.
     low : ndarray of bool, shape (N,) or (0,)
-        Those points (empty when the rule is off), so that a tile can count
-        the ones of its core.
+        Points the cloths called off-ground that the low-vegetation rule
+        (``OrchardMapParams.min_obstacle_height``) counted as ground (empty
+        when the rule is off); a tile counts the ones of its core.
+    low_vegetation : int
+        How many (property).
     """
 
     map: OccupancyMap
@@ -655,8 +655,12 @@ class OrchardMapResult:
     above: int
     timings: dict = field(default_factory=dict)
     tilt: float = 0.0
-    low_vegetation: int = 0
     low: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+
+    @property
+    def low_vegetation(self) -> int:
+        """Points the low-vegetation rule counted as ground (``low.sum()``)."""
+        return int(np.count_nonzero(self.low))
 
 
 def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapParams = OrchardMapParams(),
@@ -878,14 +882,12 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
                                  params.column_gap)
         ground_kept &= ~under
         del under
-    n_low = 0
     low_kept = None
     if low_veg > 0:
         mon.check()
         low_kept = _low_vegetation(flat, inside, kept_pts[:, 2] if h_kept is None else h_kept,
                                    grid, low_veg, params.obstacle_radius)
         low_kept &= ~ground_kept
-        n_low = int(np.count_nonzero(low_kept))
         ground_kept |= low_kept
     h_kept = None
     counter.add_cells(flat, inside, ~ground_kept)
@@ -932,8 +934,7 @@ def orchard_map(xyz: np.ndarray, origin: Sequence[float], params: OrchardMapPara
         height[counted] = h_fine
     mon.report(1.0)
     tilt = math.hypot(*plane) if plane is not None else 0.0
-    return OrchardMapResult(omap, kept, ground, counted, height, below, above, timings, tilt,
-                            low_vegetation=n_low, low=low)
+    return OrchardMapResult(omap, kept, ground, counted, height, below, above, timings, tilt, low=low)
 
 
 def orchard_cloud(cloud: PointCloud, result: OrchardMapResult) -> PointCloud:

@@ -123,6 +123,7 @@ __all__ = [
     "blob_markers",
     "coverage_score",
     "parse_smoothing_choices",
+    "format_smoothing_choices",
     "TreeDetection",
     "smooth_chm",
     "smoothing_sigma",
@@ -141,6 +142,65 @@ _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1)
 #: at most this many smoothing choices (``PouringParams.smoothing_choices``; each runs the
 #: whole detection)
 _MAX_CHOICES = 8
+
+
+def parse_smoothing_choices(spec) -> Tuple[float, ...]:
+    """``PouringParams.smoothing_choices`` from a comma list such as ``"0.09, 0.1, 0.11, 0.12"``.
+
+    Parameters
+    ----------
+    spec : str or sequence of float
+        Empty (or None): no choice, ``smoothing_scale`` alone.  ``PouringParams``
+        passes its ``smoothing_choices`` through this, so a list or an array
+        becomes the sorted tuple of floats.
+
+    Returns
+    -------
+    tuple of float
+        Sorted and unique.
+
+    Raises
+    ------
+    InputError
+        For an item that is not a number in (0, 1], or more than 8 items.
+
+    Examples
+    --------
+    >>> parse_smoothing_choices("0.12, 0.1,0.1")
+    (0.1, 0.12)
+    """
+    if spec is None:
+        return ()
+    if isinstance(spec, str):
+        items = [t.strip() for t in spec.replace(";", ",").split(",") if t.strip()]
+    else:
+        try:
+            items = list(spec)
+        except TypeError:
+            items = [spec]
+    out = set()
+    for t in items:
+        try:
+            k = float(t)
+        except (TypeError, ValueError):
+            k = math.nan
+        if not 0 < k <= 1:
+            raise InputError(
+                f"SMOOTHING_CHOICES: {t!r} is not a fraction of the crown spacing in (0, 1]. "
+                "Give a comma list such as 0.09, 0.1, 0.11, 0.12, or leave it empty to use "
+                "SMOOTHING_SCALE alone.")
+        out.add(k)
+    if len(out) > _MAX_CHOICES:
+        raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most {_MAX_CHOICES} "
+                         "(each one runs the whole detection).")
+    return tuple(sorted(out))
+
+
+
+
+def format_smoothing_choices(choices) -> str:
+    """The comma list of :func:`parse_smoothing_choices`, e.g. ``"0.09, 0.1, 0.11, 0.12"``."""
+    return ", ".join(f"{k:g}" for k in choices)
 
 
 @dataclass(frozen=True)
@@ -311,21 +371,13 @@ class PouringParams:
 
     def __post_init__(self):
         """Refuse unusable values (:class:`InputError` naming the parameter and the fix)."""
-        if isinstance(self.smoothing_choices, (list, tuple, np.ndarray)):   # kept as a tuple of floats
-            try:
-                object.__setattr__(self, "smoothing_choices",
-                                   tuple(float(k) for k in self.smoothing_choices))
-            except (TypeError, ValueError):
-                pass                                      # refused below, by name
+        # the sorted tuple of floats, or InputError naming SMOOTHING_CHOICES
+        object.__setattr__(self, "smoothing_choices", parse_smoothing_choices(self.smoothing_choices))
         checks = [
             (self.smoothing_window >= 0 and math.isfinite(self.smoothing_window),
              "SMOOTHING_SIZE must be 0 (automatic) or a window in metres, e.g. 2.75"),
             (0 < self.smoothing_scale <= 1,
              "SMOOTHING_SCALE must be a fraction of the crown spacing in (0, 1], e.g. 0.08"),
-            (isinstance(self.smoothing_choices, tuple) and len(self.smoothing_choices) <= _MAX_CHOICES
-             and all(isinstance(k, float) and 0 < k <= 1 for k in self.smoothing_choices),
-             f"SMOOTHING_CHOICES must be at most {_MAX_CHOICES} fractions of the crown spacing in "
-             "(0, 1], e.g. 0.09, 0.1, 0.11, 0.12 (empty: SMOOTHING_SCALE alone)"),
             (0.05 <= self.scale_kappa <= 0.5,
              "SCALE_KAPPA must be in 0.05-0.5, e.g. 0.18"),
             (self.crown_scale is None or isinstance(self.crown_scale, CrownScale),
@@ -2039,51 +2091,6 @@ _CLOSE_WEIGHT = 0.5
 _CHOICE_MARGIN = 0.2
 
 
-def parse_smoothing_choices(spec) -> Tuple[float, ...]:
-    """``PouringParams.smoothing_choices`` from a comma list such as ``"0.09, 0.1, 0.11, 0.12"``.
-
-    Parameters
-    ----------
-    spec : str or sequence of float
-        Empty (or None): no choice, ``smoothing_scale`` alone.
-
-    Returns
-    -------
-    tuple of float
-        Sorted and unique.
-
-    Raises
-    ------
-    InputError
-        For an item that is not a number in (0, 1], or more than 8 items.
-
-    Examples
-    --------
-    >>> parse_smoothing_choices("0.12, 0.1,0.1")
-    (0.1, 0.12)
-    """
-    if spec is None:
-        return ()
-    items = ([t.strip() for t in spec.replace(";", ",").split(",") if t.strip()]
-             if isinstance(spec, str) else list(spec))
-    out = set()
-    for t in items:
-        try:
-            k = float(t)
-        except (TypeError, ValueError):
-            k = math.nan
-        if not 0 < k <= 1:
-            raise InputError(
-                f"SMOOTHING_CHOICES: {t!r} is not a fraction of the crown spacing in (0, 1]. "
-                "Give a comma list such as 0.09, 0.1, 0.11, 0.12, or leave it empty to use "
-                "SMOOTHING_SCALE alone.")
-        out.add(k)
-    if len(out) > _MAX_CHOICES:
-        raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most {_MAX_CHOICES} "
-                         "(each one runs the whole detection).")
-    return tuple(sorted(out))
-
-
 def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
                    min_height: float = 3.5) -> float:
     """How badly a detection covers its canopy: gaps plus half the split crowns (lower is better).
@@ -2119,9 +2126,10 @@ def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
     g = det.grid
     sp = float(spacing)
     xy = np.column_stack([det.x, det.y])
+    tree = cKDTree(xy) if len(xy) else None
     close = 0
     if len(xy) > 1:
-        close = int(np.count_nonzero(cKDTree(xy).query(xy, 2)[0][:, 1] < _CLOSE_DISTANCE * sp))
+        close = int(np.count_nonzero(tree.query(xy, 2)[0][:, 1] < _CLOSE_DISTANCE * sp))
     step = max(1, int(round(_VOID_CELL / g.cell)))
     c = np.asarray(chm)[::step, ::step]
     with np.errstate(invalid="ignore"):
@@ -2130,8 +2138,8 @@ def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
     py = g.ymax - (rows * step + 0.5) * g.cell
     x1, y0 = g.xmin + g.width * g.cell, g.ymax - g.height * g.cell
     inner = (px > g.xmin + sp) & (px < x1 - sp) & (py < g.ymax - sp) & (py > y0 + sp)
-    if len(xy):
-        far = cKDTree(xy).query(np.column_stack([px, py]))[0] > _VOID_DISTANCE * sp
+    if tree is not None:
+        far = tree.query(np.column_stack([px, py]))[0] > _VOID_DISTANCE * sp
     else:
         far = np.ones(len(px), dtype=bool)
     void = np.zeros(c.shape, dtype=bool)
