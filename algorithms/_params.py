@@ -231,6 +231,10 @@ POURING_PARAMS = [
     ("ORPHAN_DROP", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                       "Markers without a top: ... this far below the top beside it (m)"),
      1.0, 0.0, True, "orphan_drop"),
+    ("GAP_DISTANCE", QT_TRANSLATE_NOOP("GroveAlgorithm",
+                                       "Gap tops: canopy this far from every tree gets a tree "
+                                       "(crown spacings; 0 = off)"),
+     0.0, 0.0, True, "gap_distance"),
     ("LOW_TOP_DEPTH", QT_TRANSLATE_NOOP("GroveAlgorithm",
                                         "Low crowns: a second pour this far below the minimum height (m; "
                                         "0 = off)"),

@@ -5,15 +5,15 @@ The protocol of docs/accuracy.md:
 
 * **Plantation family** (``grove.synthetic.PLANTATION_FAMILY``, 16 members) at every
   family density (``FAMILY_DENSITIES``: 30, 60, 150, 400 and 1000 points/m²) over the
-  VALIDATION seeds (116-118 since session 19; the defaults were chosen on 1-9 and 104-115).
+  VALIDATION seeds (119-121 since session 20; the defaults were chosen on 1-9 and 104-118).
   Each scene (72 m x 72 m)
   goes through ``grove.core.palm_inventory``'s chain with the truth's ground classes
   (voxel 0.1 m, CHM 0.25 m); the CHM is then detected with
 
   - ``default``: ``PALM_PARAMS`` (``grove:palminventory``), the terrain given for the
     positions as the algorithm does;
-  - ``one_scale``: ``PALM_PARAMS`` without the smoothing choice (0.12 s alone, before
-    session 19);
+  - ``no_gap_tops``: ``PALM_PARAMS`` without the gap tops (``gap_distance`` 0, the
+    defaults before session 20);
   - ``fixed``: ``FIXED_PALM_PARAMS``, the palm defaults before the crown scale (20 px);
   - the lidR-style baselines of ``lidr_lmf.VARIANTS`` (``lmf(ws = 3)`` on the raw CHM
     and on 1-2 px Gaussian CHMs, ``ws = 5``, ``ws = 0.07 h + 3``).
@@ -63,8 +63,9 @@ CACHE = os.path.join(OUT, "cache")
 SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data", "trees"))
 
 #: Seeds on which the palm defaults were chosen, and the ones reported.
-TUNING_SEEDS = (1, 2, 3, 4, 5, 6, 7, 8, 9, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115)
-VALIDATION_SEEDS = (116, 117, 118)   # since session 19 (104-115 are tuning)
+TUNING_SEEDS = (1, 2, 3, 4, 5, 6, 7, 8, 9, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115,
+                116, 117, 118)
+VALIDATION_SEEDS = (119, 120, 121)   # since session 20 (104-118 are tuning)
 #: Real plots used to choose the generic defaults; the others are validation.
 REAL_TUNING = ("TEAK_043", "TEAK_044", "TEAK_045", "TEAK_046", "UAS_10", "UAS_16", "UAS_21",
                "UAS_22")
@@ -124,9 +125,9 @@ def family(seeds, members, densities, log):
 
     methods = {
         "default": lambda c, g, t: P.detect_trees(c, g, P.PALM_PARAMS, dtm=t),
-        # the defaults before session 19: the smoothing scale 0.12 alone, no choice
-        "one_scale": lambda c, g, t: P.detect_trees(c, g, replace(P.PALM_PARAMS, smoothing_choices=()),
-                                                    dtm=t),
+        # the defaults before session 20: no gap tops
+        "no_gap_tops": lambda c, g, t: P.detect_trees(c, g, replace(P.PALM_PARAMS, gap_distance=0.0),
+                                                      dtm=t),
         "fixed": lambda c, g, t: P.detect_trees(c, g, P.FIXED_PALM_PARAMS),
     }
     rows = []
@@ -153,7 +154,7 @@ def family(seeds, members, densities, log):
 def family_table(rows, members, densities):
     out = ["| member | default: worst MA (per density " + "/".join(f"{d:g}" for d in densities)
            + ") | default: median | default: worst position error / abs dh (m) "
-           "| one smoothing scale (before session 19): worst MA | before (20 px): worst MA "
+           "| without gap tops (before session 20): worst MA | before (20 px): worst MA "
            "| best lidR-style lmf: worst MA |", "|---|---|---|---|---|---|---|"]
     worst = {}
     for m in members:
@@ -163,7 +164,7 @@ def family_table(rows, members, densities):
         dflt = [r for r in sel if r["method"] == "default"]
         per = "/".join(f"{min(r['ma'] for r in dflt if r['density'] == d):.3f}" for d in densities)
         fixed = min(r["ma"] for r in sel if r["method"] == "fixed")
-        one = min(r["ma"] for r in sel if r["method"] == "one_scale")
+        one = min(r["ma"] for r in sel if r["method"] == "no_gap_tops")
         best = max(lidr_lmf.VARIANTS, key=lambda v: min(r["ma"] for r in sel if r["method"] == v))
         lmf = min(r["ma"] for r in sel if r["method"] == best)
         w = min(r["ma"] for r in dflt)
@@ -174,7 +175,7 @@ def family_table(rows, members, densities):
     if worst:
         m = min(worst, key=worst.get)
         allf = [r["ma"] for r in rows if r["method"] == "fixed"]
-        one = [r["ma"] for r in rows if r["method"] == "one_scale"]
+        one = [r["ma"] for r in rows if r["method"] == "no_gap_tops"]
         out.append(f"| **worst over the family** | **{worst[m]:.3f}** ({m}) | "
                    f"{np.median([r['ma'] for r in rows if r['method'] == 'default']):.3f} | | "
                    f"{min(one):.3f} | {min(allf):.3f} | |")
@@ -363,7 +364,7 @@ def main(argv=None):
     ap.add_argument("--family", action="store_true", help="the plantation family only")
     ap.add_argument("--quick", action="store_true", help="3 members, 2 densities, 1 seed")
     ap.add_argument("--seeds", default="", help="family seeds, e.g. 113,114,115 (default: the "
-                    "validation seeds 116-118)")
+                    "validation seeds 119-121)")
     ap.add_argument("--densities", default="", help="family densities, e.g. 30,60,150,400 "
                     "(default: all five)")
     ap.add_argument("--cells", default="1", help="real plots: CHM cells as multiples of 0.25 m, "

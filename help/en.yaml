@@ -463,9 +463,9 @@ palminventory: >-
   0.5 <i>s</i> to another (a crown split in two, counted half). No reference trees are needed. Crowns
   much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
   plantation: on 240 fresh validation scenes the choice raised 10 and lowered none. The log reports
-  the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale runs the detection once more: 2.6-3.4 times
-  the detection's time, about an eighth of the inventory's on an unclassified cloud
-  (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
+  the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale finds its palms' tops once more (the
+  crowns are drawn only for the scale kept): 2.1-2.6 times the detection's time, under a tenth of the
+  inventory's on an unclassified cloud (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
   times <i>s(h)</i> at its height. 0: use the fixed radius.</dd><dt>Shape merging (SHAPE_MERGE,
   MAX_ELONGATION, SHAPE_MERGE_PROMINENCE; advanced, default 1.4, 1.5 and 2 m)</dt><dd>A top less than
@@ -499,16 +499,25 @@ palminventory: >-
   young palm whose top reaches the minimum height can have no smoothed cell above it and be missed. A
   second pour from MIN_HEIGHT minus LOW_TOP_DEPTH adds each of its tops that lies outside every crown
   already found, with its part of the second segment, when the unsmoothed canopy height there reaches
-  MIN_HEIGHT. The crowns already found stay as they are. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
+  MIN_HEIGHT. The crowns already found stay as they are. 0 = off.</dd><dt>Gap tops (GAP_DISTANCE;
+  advanced, default 0.7)</dt><dd>After the palms are found (and the smoothing chosen), every connected
+  area of canopy above the minimum height that lies farther than GAP_DISTANCE times <i>s</i> from every
+  palm, and is at least 0.02 <i>s</i>² large, gets a palm at its highest cell (on the canopy height
+  model smoothed with a sigma of 0.03 <i>s</i>) when nothing within 0.2 <i>s</i> is higher and it lies
+  0.5 <i>s</i> inside the raster: a short palm beside palms several metres taller, whose top the
+  smoothing and the blob markers lose. It is placed at the centre of the cells within 0.35 <i>s</i> and
+  1.5 m below its top, and shares the crown segment holding it by distance. These are the gaps that
+  SMOOTHING_CHOICES counts. On the 1075 tuning scenes it raised 59 and lowered 3 (by at most 0.017);
+  the log says how many palms it added. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
   <i>GROUND_SOURCE</i> says where the ground came from (classes, csf or model); <i>TREE_COUNT</i>
   is the number of palms; <i>SMOOTHING_USED</i> the Gaussian smoothing window used (m).</p><h3>Accuracy</h3><p>On 240 generated plantations
   that no default was chosen on (16 kinds: crown shapes, touching and separated crowns, tilt, slopes,
   undergrowth, gaps, holes, blocks; 30-1000 points/m²) the mapping accuracy against every tree is 1.0 in
-  the median scene and 0.93 in the worst (a plantation with gaps and broadleaf trees); 97 % of the scenes
-  reach 0.95. Earlier sets of such scenes went down to 0.79-0.82 where crowns of 9-11 m interlock at
-  1.33 times their spacing. Median position error 0.17 m, median height error 0.14 m. The palm values are
+  the median scene and 0.97 in the worst (a plantation with broadleaf trees); every scene reaches 0.95.
+  Earlier sets of such scenes went down to 0.79-0.82 where crowns of 9-11 m interlock at 1.33 times
+  their spacing. Median position error 0.15 m, median height error 0.14 m. The palm values are
   not for forests: use grove:pouringtrees there. See docs/accuracy.md.</p><p>Reference: Kattenborn,
   T., Sperlich, M., Bataua, K. & Koch, B. (2014), Automatic single palm tree detection in plantations
   using UAV-based photogrammetric point clouds, ISPRS Archives XL-3, 139-144.</p>
@@ -610,7 +619,10 @@ pouringtrees: >-
   (LOW_TOP_DEPTH; advanced, default 0 = off)</dt><dd>A second pour from MIN_HEIGHT minus LOW_TOP_DEPTH
   adds each of its tops outside every crown already found, when the unsmoothed CHM there reaches
   MIN_HEIGHT: small crowns whose smoothed peak the smoothing pushed below the minimum height. Palms
-  0.5 m.</dd></dl><h3>Outputs</h3><p><b>Tree
+  0.5 m.</dd><dt>Gap tops (GAP_DISTANCE; advanced, default 0 = off)</dt><dd>Every connected area of
+  canopy farther than GAP_DISTANCE times <i>s</i> from every tree found (and at least 0.02 <i>s</i>²)
+  gets a tree at its highest cell when that is a top of its own (see <i>Palm inventory</i>, whose
+  default, 0.7, this is). It was chosen on plantations; forests were not tuned for it.</dd></dl><h3>Outputs</h3><p><b>Tree
   tops</b> (points at the tree positions) with <i>tree_id</i>, <i>height</i> (the highest cell of
   the unsmoothed CHM within the crown, m), <i>crown_area</i> (m², of the crown polygon), <i>crown_diameter</i>
   (m, of the circle of the same area) and <i>rays_corrected</i>; optionally the <b>crowns</b> (polygons
@@ -872,7 +884,8 @@ palminventorytiles: >-
   1.5, SHAPE_MERGE_PROMINENCE default 2 m), fragments (FRAGMENT_AREA default 0.35, FRAGMENT_DISTANCE
   default 0.6), blob markers (MARKER_SCALE default 0.28), the closest tops of two trees
   (MIN_TOP_DISTANCE default 0.35), markers without a top (ORPHAN_DISTANCE default 0.6,
-  ORPHAN_DROP default 1 m) and low crowns (LOW_TOP_DEPTH default 0.5 m; advanced)</dt><dd>As in
+  ORPHAN_DROP default 1 m), low crowns (LOW_TOP_DEPTH default 0.5 m) and gap tops (GAP_DISTANCE
+  default 0.7; advanced)</dt><dd>As in
   grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells

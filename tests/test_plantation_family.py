@@ -147,18 +147,21 @@ def test_the_smoothing_is_chosen_per_scene_where_one_scale_loses_palms():
     """Interlocking crowns (seed 314, 60 points/m², 116 trees): at sigma 0.12 s two trees go
     missing and one detection is a commission; 0.09-0.11 s cover the canopy better (coverage
     scores 1 against 2), 0.11 wins the tie as the nearest to 0.12, and the choice needs no
-    reference trees.  Measured: 114 of 116 matched, MA 0.974, with 0.12 alone
-    (SMOOTHING_CHOICES empty); 115 of 116 and no commission, MA 0.991, with the choice."""
+    reference trees.  Measured without the gap tops (GAP_DISTANCE 0): 114 of 116 matched, MA
+    0.974, with 0.12 alone (SMOOTHING_CHOICES empty); 115 of 116 and no commission, MA 0.991,
+    with the choice.  With the defaults the gap tops add the last palm: 116 of 116."""
     from dataclasses import replace
 
-    one = core.PalmInventoryParams(pouring=replace(core.PALM_PARAMS, smoothing_choices=()))
+    no_gaps = replace(core.PALM_PARAMS, gap_distance=0.0)
+    one = core.PalmInventoryParams(pouring=replace(no_gaps, smoothing_choices=()))
     p = syn.plantation_member("touching", 314, density=60, size=72.0)
     scene = syn.make_plantation(p, seed=314)
     classes = np.where(scene.labels == 2, 2, 1).astype(np.uint8)
     t = scene.truth.trees
     ref = np.c_[t["x"], t["y"]]
     out = {}
-    for name, params in (("one", one), ("choice", core.PalmInventoryParams())):
+    for name, params in (("one", one), ("choice", core.PalmInventoryParams(pouring=no_gaps)),
+                         ("default", core.PalmInventoryParams())):
         res = core.palm_inventory(scene.xyz - scene.origin, classes, params, origin=scene.origin)
         out[name] = (res.trees, core.match_trees(ref, np.c_[res.trees.x, res.trees.y], 2.0), res.chm)
     single, chosen = out["one"], out["choice"]
@@ -168,12 +171,15 @@ def test_the_smoothing_is_chosen_per_scene_where_one_scale_loses_palms():
     assert chosen[0].smoothing_window_used == pytest.approx(6 * 0.11 * s)
     counts = [(m.n_reference, m.n_detected, m.detected) for m in (single[1], chosen[1])]
     assert counts[1] == (116, 115, 115)                           # one omission, no commission
+    default = out["default"]
+    assert (default[1].n_detected, default[1].detected, default[0].n_gaps) == (116, 116, 1)
+    assert default[0].crown_scale.smoothing_scale == 0.11           # the gap tops follow the choice
     assert counts[0][2] < counts[1][2] and single[1].mapping_accuracy < chosen[1].mapping_accuracy - 0.01
     # handed the chosen scale (as the tiles hand on the estate's), a detection uses it directly
     from grove.core.trees import pouring
 
     chm = chosen[2]
-    again = pouring.detect_trees(chm.chm, chm.grid, replace(core.PALM_PARAMS, crown_scale=chosen[0].crown_scale),
+    again = pouring.detect_trees(chm.chm, chm.grid, replace(no_gaps, crown_scale=chosen[0].crown_scale),
                                  dtm=chm.dtm)
     assert again.smoothing_window_used == pytest.approx(chosen[0].smoothing_window_used)
     assert again.crown_scale.smoothing_scale == 0.11 and len(again) == len(chosen[0])

@@ -551,11 +551,68 @@ def test_a_young_palm_whose_smoothed_peak_is_below_the_minimum_height_is_found()
     young = int(np.argmin(np.hypot(det.x - x, det.y - y)))
     assert np.hypot(det.x[young] - x, det.y[young] - y) < 0.3
     assert det.height[young] == pytest.approx(4.3, abs=0.1)
-    off = core.detect_trees(chm, g, replace(core.PALM_PARAMS, low_top_depth=0.0))
+    assert det.n_gaps == 0                       # found before the gap tops look
+    off = core.detect_trees(chm, g, replace(core.PALM_PARAMS, low_top_depth=0.0, gap_distance=0.0))
     assert len(off.x) == 35 and np.hypot(off.x - x, off.y - y).min() > 2.0
     others = np.delete(np.column_stack([det.x, det.y]), young, axis=0)
     before = np.column_stack([off.x, off.y])
     assert np.array_equal(others[np.lexsort(others.T)], before[np.lexsort(before.T)])
+
+
+def test_a_gap_in_the_canopy_gets_a_palm_of_its_own():
+    """Without the low crowns the young palm (4.3 m) leaves a gap: canopy more than 0.7 crown
+    spacings (8 m here) from every palm found.  The gap tops (GAP_DISTANCE 0.7) put a palm
+    at its top, on the centre of the cone, with the cone's height; the 35 others stay where
+    they were.  A cone of 4.0 m rises above the minimum height (3.5 m) on 1.06 m², under
+    the smallest gap (0.02 s², 1.28 m²), so no palm is added there."""
+    chm, g, ref, (x, y), centre = _with_young_palm(4.3, 0.9)
+    no_low = replace(core.PALM_PARAMS, low_top_depth=0.0)
+    assert core.PALM_PARAMS.gap_distance == 0.7
+    det = core.detect_trees(chm, g, no_low)
+    assert det.crown_scale.spacing == pytest.approx(8.0, abs=0.05)
+    assert len(det) == 36 and det.n_gaps == 1 and det.n_orphans == 0
+    young = int(np.argmin(np.hypot(det.x - x, det.y - y)))
+    assert np.hypot(det.x[young] - x, det.y[young] - y) < 0.05
+    assert det.height[young] == pytest.approx(4.3, abs=0.1)
+    assert core.match_trees(ref, np.column_stack([det.x, det.y]), 2.0).mapping_accuracy == 1.0
+    off = core.detect_trees(chm, g, replace(no_low, gap_distance=0.0))
+    others = np.delete(np.column_stack([det.x, det.y]), young, axis=0)
+    before = np.column_stack([off.x, off.y])
+    assert np.array_equal(others[np.lexsort(others.T)], before[np.lexsort(before.T)])
+    low, g, ref, (x, y), centre = _with_young_palm(4.0, 0.9)
+    xx, yy = np.meshgrid(*g.centres())
+    assert np.count_nonzero((np.hypot(xx - x, yy - y) < 3) & (low >= 3.5)) * g.cell ** 2 == 1.0625
+    assert core.detect_trees(low, g, no_low).n_gaps == 0
+
+
+def test_a_gap_distance_beyond_two_spacings_is_refused_by_name(tmp_path, run_alg):
+    from qgis.core import QgsProcessingException
+
+    chm, g = crowns_chm(TREES)
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    before = open(src, "rb").read()
+    out = tmp_path / "t.gpkg"
+    with pytest.raises(QgsProcessingException, match="GAP_DISTANCE must be 0 .off. or a fraction of the crown "
+                                                     "spacing up to 2, e.g. 0.7"):
+        run_alg("grove:pouringtrees", {"INPUT": src, "GAP_DISTANCE": 2.5, "OUTPUT_TREES": str(out)})
+    assert not out.exists() and open(src, "rb").read() == before
+
+
+def test_the_gap_tops_are_logged(tmp_path, run_alg, info_log):
+    """grove:pouringtrees with GAP_DISTANCE 0.7 on the young-palm grid (low crowns off): the
+    log says how many trees the gap tops added and at what distance."""
+    from grove.algorithms._params import pouring_defaults
+
+    chm, g, ref, (x, y), centre = _with_young_palm(4.3, 0.9)
+    src = write_chm(tmp_path / "chm.tif", chm, g)
+    params = {name: value for name, value in pouring_defaults(core.PALM_PARAMS).items()}
+    params.update({"INPUT": src, "LOW_TOP_DEPTH": 0.0, "GAP_DISTANCE": 0.7,
+                   "OUTPUT_TREES": str(tmp_path / "t.gpkg")})
+    res = run_alg("grove:pouringtrees", params, feedback=info_log)
+    det = core.detect_trees(chm, g, replace(core.PALM_PARAMS, low_top_depth=0.0, smoothing_choices=()))
+    assert res["TREE_COUNT"] == len(det) == 36 and det.n_gaps == 1
+    assert f"Gap tops: 1 added where the canopy lay more than 0.7 crown spacings " \
+           f"({0.7 * det.crown_scale.spacing:.2f} m) from every tree" in "\n".join(info_log.lines)
 
 
 def test_pouring_parameter_table_matches_the_defaults():
@@ -946,30 +1003,34 @@ def test_smoothing_choices_are_parsed_and_refused_by_name():
 ])
 def test_the_smoothing_choice_follows_the_scores(monkeypatch, scores, chosen):
     """The decision rule alone, with scripted coverage scores (the detection itself runs)."""
-    from grove.core.trees import pouring
-
-    def score(det, chm, spacing, min_height=3.5):       # the scale from the window used
-        return scores[round(det.smoothing_window_used / 6 / det.crown_scale.spacing, 2)]
-
-    monkeypatch.setattr(pouring, "coverage_score", score)
+    seen = _script_the_scores(monkeypatch, scores)
     chm, g, _ref = _palm_grid()
     det = core.detect_trees(chm, g, core.PALM_PARAMS)
     assert det.crown_scale.smoothing_scale == chosen
     assert det.smoothing_window_used == pytest.approx(6 * chosen * det.crown_scale.spacing)
+    assert seen == [0.12, 0.09, 0.1, 0.11]         # SMOOTHING_SCALE first, each scale once
+
+
+def _script_the_scores(monkeypatch, scores):
+    """Make the coverage score of each candidate scale ``scores[scale]``; returns the scales
+    tried, in order (only the tops are found for each, then the crowns of the one kept)."""
+    from grove.core.trees import pouring
+
+    seen = []
+    find = pouring._find_tops
+
+    def tops(chm, grid, params, *args):
+        seen.append(round(params.smoothing_scale, 2))
+        return find(chm, grid, params, *args)
+
+    monkeypatch.setattr(pouring, "_find_tops", tops)
+    monkeypatch.setattr(pouring, "_coverage", lambda *args: scores[seen[-1]])
+    return seen
 
 
 def test_smoothing_scale_itself_is_always_a_candidate(monkeypatch):
     """SMOOTHING_SCALE 0.13, not among the choices, is tried first and kept unless beaten by 20 %."""
-    from grove.core.trees import pouring
-
-    seen = []
-
-    def score(det, chm, spacing, min_height=3.5):
-        k = round(det.smoothing_window_used / 6 / det.crown_scale.spacing, 2)
-        seen.append(k)
-        return {0.13: 4.0, 0.1: 3.5, 0.11: 3.5}[k]
-
-    monkeypatch.setattr(pouring, "coverage_score", score)
+    seen = _script_the_scores(monkeypatch, {0.13: 4.0, 0.1: 3.5, 0.11: 3.5})
     chm, g, _ref = _palm_grid()
     det = core.detect_trees(chm, g, replace(core.PALM_PARAMS, smoothing_scale=0.13, smoothing_choices=(0.1, 0.11)))
     assert seen == [0.13, 0.1, 0.11]

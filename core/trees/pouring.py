@@ -311,6 +311,17 @@ class PouringParams:
         distance: a lower crown on the flank of a taller one, whose smoothed
         surface has no maximum of its own.  Needs ``marker_scale``.  Default
         0.6 (0 = off) and 1 m, as for palms.
+    gap_distance : float
+        Gap tops (a fraction of the crown spacing ``s``, default 0 = off;
+        palms 0.7): after the tops are found (and the smoothing chosen), each
+        connected area of canopy farther than ``gap_distance * s`` from every
+        tree and of at least 0.02 ``s**2`` (a gap of
+        :func:`coverage_score`) gets a tree at its highest cell of the
+        lightly smoothed CHM (sigma 0.03 ``s``), when that cell is the highest
+        within 0.2 ``s`` and lies 0.5 ``s`` inside the raster: a short palm
+        beside much taller ones, whose top the smoothing and the markers
+        lose.  It is placed at the centroid of the cells within 0.35 ``s``
+        and 1.5 m below its top.  Needs the crown scale.
     top_depth : float
         The position of a tree is the centroid of its crown cells within this
         height (m) below its smoothed top, default 0.5 (palms 0.75).  0: the
@@ -361,6 +372,7 @@ class PouringParams:
     min_top_distance: float = 0.0
     orphan_distance: float = 0.6
     orphan_drop: float = 1.0
+    gap_distance: float = 0.0
     top_depth: float = 0.5
     low_top_depth: float = 0.0
     saddle_rise: float = 0.5
@@ -411,6 +423,8 @@ class PouringParams:
              "ORPHAN_DISTANCE must be 0 (off) or a fraction of the crown spacing up to 2, e.g. 0.6"),
             (self.orphan_drop >= 0 and math.isfinite(self.orphan_drop),
              "ORPHAN_DROP must be a non-negative number of metres, e.g. 1"),
+            (0 <= self.gap_distance <= 2,
+             "GAP_DISTANCE must be 0 (off) or a fraction of the crown spacing up to 2, e.g. 0.7"),
             (self.top_depth >= 0, "TOP_DEPTH must not be negative"),
             (self.low_top_depth == 0 or (0 < self.low_top_depth < self.min_height),
              "LOW_TOP_DEPTH must be 0 (off) or a number of metres under MIN_HEIGHT, e.g. 0.5"),
@@ -426,7 +440,8 @@ class PouringParams:
     def automatic(self) -> bool:
         """Whether the detection needs the crown scale of the scene."""
         return (self.smoothing_window == 0 or self.top_window > 0 or self.shape_merge > 0
-                or self.max_crown_radius == 0 or self.fragment_area > 0 or self.marker_scale > 0)
+                or self.max_crown_radius == 0 or self.fragment_area > 0 or self.marker_scale > 0
+                or self.gap_distance > 0)
 
 
 #: Defaults for palm plantations (``grove:palminventory``), chosen on the
@@ -443,13 +458,15 @@ class PouringParams:
 #: 13 the prominence merge refuses them too (docs/accuracy.md).  Since session 19 the
 #: smoothing is chosen per scene among 0.09-0.12 spacings (``smoothing_choices``): 0.12 unless
 #: another covers the canopy with 20 % fewer gaps and split crowns (validation seeds 116-118:
-#: 10 of 240 scenes up, none down; the independent palms' worst 0.951 -> 0.959).
+#: 10 of 240 scenes up, none down; the independent palms' worst 0.951 -> 0.959).  Since
+#: session 20 the gaps that remain (canopy farther than 0.7 spacings from every palm) get a
+#: palm of their own (``gap_distance``).
 PALM_PARAMS = PouringParams(smoothing_window=0.0, smoothing_scale=0.12, default_spacing=9.0,
                             top_window=0.25, min_prominence=0.03, shape_merge=1.4,
                             max_elongation=1.5, shape_merge_prominence=2.0, fragment_area=0.35,
                             fragment_distance=0.6, marker_scale=0.28, min_top_distance=0.35,
                             orphan_distance=0.6, top_depth=0.75, low_top_depth=0.5,
-                            smoothing_choices=(0.09, 0.10, 0.11, 0.12))
+                            smoothing_choices=(0.09, 0.10, 0.11, 0.12), gap_distance=0.7)
 
 #: The generic defaults with everything automatic (``SMOOTHING_SIZE = 0``), chosen on
 #: four NEON plots and the UAS clips; on MixedConifer they were worse than the fixed ones.
@@ -567,6 +584,8 @@ class TreeDetection:
     n_orphans : int
         Trees whose top is a blob marker without a smoothed maximum near it
         (``orphan_distance``).
+    n_gaps : int
+        Trees added in gaps of the canopy (``gap_distance``).
     smoothing_window_used : float
         The Gaussian window (m, ``sigma = smoothing_window_used / 6``) that
         was used: ``SMOOTHING_USED`` of the algorithms.
@@ -593,6 +612,7 @@ class TreeDetection:
     smoothing_window_used: float = 0.0
     crown_scale: Optional[CrownScale] = None
     n_orphans: int = 0
+    n_gaps: int = 0
 
     def __len__(self) -> int:
         return len(self.tree_id)
@@ -1863,7 +1883,6 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             "The canopy height model has no valid cell (all nodata). Check the raster, "
             "or recompute it with 'grove:canopyheight'.")
     del valid
-    cell = float(grid.cell)
     scale = None
     if params.automatic and params.crown_scale is not None:
         scale = _fallback_scale(params, params.crown_scale)
@@ -1871,14 +1890,64 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         scale = _fallback_scale(params, estimate_crown_scale(
             chm, grid, params.min_height, params.scale_kappa, mon.sub(0.0, 0.08),
             blob_scale=params.marker_scale))
+    tops = None
     if (params.smoothing_window == 0 and params.smoothing_choices and scale is not None
             and scale.valid and scale.n_maxima >= _SCALE_MIN_MAXIMA):   # not on an assumed spacing
-        if not math.isfinite(scale.smoothing_scale):
-            return _choose_smoothing(chm, grid, params, scale, dtm, mon.sub(0.08, 1.0))
-        params = replace(params, smoothing_scale=float(scale.smoothing_scale))
+        if math.isfinite(scale.smoothing_scale):
+            params = replace(params, smoothing_scale=float(scale.smoothing_scale))
+        else:
+            tops = _choose_smoothing(chm, grid, params, scale, dtm, mon.sub(0.08, 0.6))
+            params = replace(params, smoothing_scale=tops.smoothing_scale)
+            scale = replace(scale, smoothing_scale=tops.smoothing_scale)
+    if tops is None:
+        tops = _find_tops(chm, grid, params, scale, dtm, mon.sub(0.08, 0.6))
+    if params.gap_distance > 0 and scale is not None and scale.valid:
+        tops = _gap_tops(tops, chm, grid, scale.spacing, params.gap_distance, params.min_height)
+    mon.check()
+    det = _crowns(tops, chm, grid, params, scale, mon.sub(0.6, 1.0))
+    mon.report(1.0)
+    return det
+
+
+@dataclass
+class _Tops:
+    """The tops of a detection before its crowns (pixel units, ordered north to south)."""
+
+    seg: np.ndarray            # (H, W) int32 pouring segment per cell, 0 = none
+    top_rc: np.ndarray         # (n, 2) position (row, col) of each tree
+    top_value: np.ndarray      # (n,) smoothed height of each top
+    orphan: np.ndarray         # (n,) bool: the top is a marker (blob or gap), not a maximum
+    smoothed: np.ndarray       # (H, W) the smoothed CHM
+    size: float                # smoothing window (px)
+    rmax: float                # longest ray (m)
+    smoothing_scale: float
+    n_merged: int = 0
+    n_markers: int = 0
+    n_gaps: int = 0
+
+    def xy(self, grid: GridSpec) -> np.ndarray:
+        """(n, 2) map positions of the tops."""
+        return np.column_stack([grid.xmin + self.top_rc[:, 1] * grid.cell,
+                                grid.ymax - self.top_rc[:, 0] * grid.cell])
+
+
+def _ordered(seg, top_rc, top_value, orphan):
+    """The tops relabelled north to south, then west to east."""
+    n = len(top_value)
+    order = np.lexsort((top_rc[:, 1], top_rc[:, 0]))
+    if np.array_equal(order, np.arange(n)):
+        return seg, top_rc, top_value, orphan
+    lut = np.zeros(n + 1, dtype=np.int32)
+    lut[order + 1] = np.arange(1, n + 1, dtype=np.int32)
+    return lut[seg], top_rc[order], top_value[order], orphan[order]
+
+
+def _find_tops(chm, grid, params, scale, dtm, mon) -> _Tops:
+    """The tops and their positions at one smoothing (the first part of :func:`detect_trees`)."""
+    cell = float(grid.cell)
     size, top_radius, rmax = resolve_params(params, scale, cell)
     smoothed = smooth_chm(chm, size)
-    mon.step(0.1)
+    mon.step(0.04)
     shape = None
     if params.shape_merge > 0 and scale is not None and scale.valid:
         beta = params.shape_merge
@@ -1892,12 +1961,12 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         markers = blob_markers(chm, grid, params.marker_scale * scale.spacing, params.min_height)
     seg, top_rc, top_value, n_merged = pour(smoothed, params.min_height, params.min_prominence,
                                             params.merge_distance / cell, params.merge_prominence,
-                                            top_radius, mon.sub(0.1, 0.55), shape_merge=shape,
+                                            top_radius, mon.sub(0.04, 0.85), shape_merge=shape,
                                             markers=markers)
     n_markers = 0 if markers is None else len(markers[0])
     if params.low_top_depth > 0:
         seg, top_rc, top_value = _low_tops(chm, smoothed, seg, top_rc, top_value, params,
-                                           top_radius, shape, markers, cell, mon.sub(0.55, 0.6))
+                                           top_radius, shape, markers, cell, mon.sub(0.85, 0.95))
     mon.check()
     if params.fragment_area > 0 and scale is not None and scale.valid and len(top_value) > 1:
         sp = scale.spacing / cell
@@ -1914,28 +1983,10 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             seg, smoothed, top_rc, top_value, markers, params.orphan_distance * scale.spacing / cell,
             params.orphan_drop)
     n = len(top_value)
-    R = int(params.n_rays)
-    if n == 0:
-        empty = np.zeros(0)
-        return TreeDetection(
-            tree_id=np.zeros(0, np.int32), x=empty, y=empty, height=empty, top_smoothed=empty,
-            crown_area=empty, crown_diameter=empty, crowns=np.zeros((0, R, 2)),
-            radii=np.zeros((0, R)), corrected=np.zeros((0, R), bool),
-            segments=np.zeros(grid.shape, np.int32), smoothed=smoothed, grid=grid, n_merged=0,
-            n_markers=n_markers, smoothing_window_used=size * cell, crown_scale=scale)
-
-    # order: north to south, then west to east
-    order = np.lexsort((top_rc[:, 1], top_rc[:, 0]))
-    if not np.array_equal(order, np.arange(n)):
-        lut = np.zeros(n + 1, dtype=np.int32)
-        lut[order + 1] = np.arange(1, n + 1, dtype=np.int32)
-        seg = lut[seg]
-        top_rc = top_rc[order]
-        top_value = top_value[order]
-        orphan = orphan[order]
-    ids = np.arange(1, n + 1, dtype=np.int32)
-    marker_rc = top_rc[orphan]
-    if params.top_depth > 0:
+    if n:
+        seg, top_rc, top_value, orphan = _ordered(seg, top_rc, top_value, orphan)
+    if n and params.top_depth > 0:
+        marker_rc = top_rc[orphan]
         if dtm is None:
             top_rc = _top_centroids(seg, smoothed, top_rc, top_value, params.top_depth)
         else:
@@ -1944,9 +1995,33 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             top_rc = _top_centroids(seg, surf, top_rc, surf_top, params.top_depth)
             del surf
         top_rc[orphan] = marker_rc        # an orphan's top region is its segment's upper edge
+    mon.report(1.0)
+    return _Tops(seg=seg, top_rc=np.asarray(top_rc, dtype=np.float64).reshape(-1, 2),
+                 top_value=np.asarray(top_value, dtype=np.float64), orphan=orphan,
+                 smoothed=smoothed, size=float(size), rmax=float(rmax),
+                 smoothing_scale=float(params.smoothing_scale), n_merged=int(n_merged),
+                 n_markers=int(n_markers))
 
+
+def _crowns(tops: _Tops, chm, grid, params, scale, mon) -> TreeDetection:
+    """The crowns of ``tops`` by rays, and the detection (the second part of :func:`detect_trees`)."""
+    cell = float(grid.cell)
+    seg, top_rc, top_value, orphan, smoothed = (tops.seg, tops.top_rc, tops.top_value,
+                                                tops.orphan, tops.smoothed)
+    n = len(top_value)
+    R = int(params.n_rays)
+    if n == 0:
+        empty = np.zeros(0)
+        return TreeDetection(
+            tree_id=np.zeros(0, np.int32), x=empty, y=empty, height=empty, top_smoothed=empty,
+            crown_area=empty, crown_diameter=empty, crowns=np.zeros((0, R, 2)),
+            radii=np.zeros((0, R)), corrected=np.zeros((0, R), bool),
+            segments=np.zeros(grid.shape, np.int32), smoothed=smoothed, grid=grid, n_merged=0,
+            n_markers=tops.n_markers, smoothing_window_used=tops.size * cell, crown_scale=scale)
+    ids = np.arange(1, n + 1, dtype=np.int32)
+    rmax = tops.rmax
     ray_params = params if rmax == params.max_crown_radius else _with_radius(params, rmax)
-    radii_px, cut = _cast_rays(seg, smoothed, top_rc, ids, ray_params, cell, mon.sub(0.6, 0.75))
+    radii_px, cut = _cast_rays(seg, smoothed, top_rc, ids, ray_params, cell, mon.sub(0.0, 0.4))
     if params.ray_correction:
         radii_px2, changed = correct_rays(radii_px, params.radius_tolerance,
                                           params.min_border_angle)
@@ -1955,7 +2030,7 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         # without correction the border is the first exit from the segment
         radii_px2, changed = radii_px, np.zeros(radii_px.shape, bool)
     share = seg
-    seg = _clip_segments(seg, top_rc, radii_px2, mon.sub(0.75, 0.95))
+    seg = _clip_segments(seg, top_rc, radii_px2, mon.sub(0.4, 0.9))
 
     heights = _label_max(np.where(np.isfinite(chm), chm, -np.inf), seg, n)
     tr = np.clip(np.floor(top_rc[:, 0]).astype(np.int64), 0, grid.height - 1)
@@ -1980,8 +2055,9 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         tree_id=ids, x=x, y=y, height=heights, top_smoothed=top_value,
         crown_area=area, crown_diameter=2 * np.sqrt(area / np.pi), crowns=crowns,
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
-        n_merged=int(n_merged), n_markers=int(n_markers), smoothing_window_used=float(size * cell),
-        crown_scale=scale, n_orphans=int(orphan.sum()))
+        n_merged=int(tops.n_merged), n_markers=int(tops.n_markers),
+        smoothing_window_used=float(tops.size * cell), crown_scale=scale,
+        n_orphans=int(orphan.sum()) - tops.n_gaps, n_gaps=int(tops.n_gaps))
 
 
 #: an orphan's height: the highest CHM cell of its share of the segment within this many crown
@@ -2120,12 +2196,15 @@ def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
     float
         ``gaps + 0.5 * split_crowns``.
     """
+    return _coverage(np.column_stack([det.x, det.y]), det.grid, chm, spacing, min_height)
+
+
+def _coverage(xy, g, chm, spacing, min_height):
+    """:func:`coverage_score` of the (n, 2) tree positions ``xy`` on grid ``g``."""
     from scipy import ndimage
     from scipy.spatial import cKDTree
 
-    g = det.grid
     sp = float(spacing)
-    xy = np.column_stack([det.x, det.y])
     tree = cKDTree(xy) if len(xy) else None
     close = 0
     if len(xy) > 1:
@@ -2152,22 +2231,22 @@ def coverage_score(det: "TreeDetection", chm: np.ndarray, spacing: float,
     return gaps + _CLOSE_WEIGHT * close
 
 
-def _choose_smoothing(chm, grid, params, scale, dtm, mon):
-    """:func:`detect_trees` at ``smoothing_scale`` and each of ``smoothing_choices``: the one
-    kept (``smoothing_scale``'s unless another covers the canopy clearly better)."""
+def _choose_smoothing(chm, grid, params, scale, dtm, mon) -> _Tops:
+    """The tops at ``smoothing_scale`` and at each of ``smoothing_choices``: those kept
+    (``smoothing_scale``'s unless another covers the canopy clearly better).  Only the tops
+    are found for each scale; :func:`detect_trees` draws the crowns of the kept ones."""
     base_k = float(params.smoothing_scale)
     ks = [base_k] + sorted({float(k) for k in params.smoothing_choices} - {base_k})
     base = best = None
     for i, k in enumerate(ks):
-        sc = replace(scale, smoothing_scale=k)
-        det = detect_trees(chm, grid, replace(params, smoothing_scale=k, crown_scale=sc),
-                           mon.sub(i / len(ks), (i + 1) / len(ks)), dtm=dtm)
-        score = coverage_score(det, chm, scale.spacing, params.min_height)
+        tops = _find_tops(chm, grid, replace(params, smoothing_scale=k), scale, dtm,
+                          mon.sub(i / len(ks), (i + 1) / len(ks)))
+        score = _coverage(tops.xy(grid), grid, chm, scale.spacing, params.min_height)
         if base is None:
-            base = (score, det)
+            base = (score, tops)
         elif best is None or (score, abs(k - base_k), k) < best[0]:
-            best = ((score, abs(k - base_k), k), det)
-        del det
+            best = ((score, abs(k - base_k), k), tops)
+        del tops
     mon.report(1.0)
     if best is not None and best[0][0] < base[0] and best[0][0] <= (1 - _CHOICE_MARGIN) * base[0]:
         return best[1]
@@ -2182,7 +2261,6 @@ def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
     new tops, each cell going to the nearest.  Returns ``seg, top_rc,
     top_value, orphan`` (``orphan`` marks the new tops, appended at the end).
     """
-    from scipy import ndimage
     from scipy.spatial import cKDTree
 
     n = len(top_value)
@@ -2209,26 +2287,132 @@ def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
             taken.append(cand[i])
             out[near[i]] = True
     taken = np.asarray(taken, dtype=np.int64)
-    new_id = {int(k): n + 1 + i for i, k in enumerate(taken)}
-    seg = seg.copy()
+    seg = _share_segments(seg.copy(), top_rc, host[taken], pos[taken],
+                          np.arange(n + 1, n + 1 + len(taken), dtype=seg.dtype))
+    top_rc = np.vstack([top_rc, pos[taken]])
+    top_value = np.r_[top_value, s[mr[taken], mc[taken]].astype(np.float64)]
+    orphan = np.r_[none, np.ones(len(taken), dtype=bool)]
+    return seg, top_rc, top_value, orphan
+
+
+#: gap tops (``PouringParams.gap_distance``), in crown spacings: the light smoothing of the
+#: CHM on which a gap's top is found, the window it must top, how far inside the raster it
+#: must lie, the radius of its top region and how close two gap tops may be; and the depth
+#: (m) of its top region.  Chosen on the 1075 family scenes of seeds 1-9 and 104-118
+#: (session 20); see docs/accuracy.md.
+_GAP_SIGMA = 0.03
+_GAP_WINDOW = 0.2
+_GAP_EDGE = 0.5
+_GAP_TOP_RADIUS = 0.35
+_GAP_SEPARATION = 0.5
+_GAP_TOP_DEPTH = 1.5
+
+
+def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
+    """Trees added in the gaps of a detection (``PouringParams.gap_distance``).
+
+    A gap is a connected area of canopy (cells at or above ``min_height``)
+    farther than ``factor * spacing`` from every tree and of at least
+    ``_VOID_AREA * spacing**2``, as :func:`coverage_score` counts them.
+    Its highest cell on the CHM smoothed with sigma ``_GAP_SIGMA`` spacings
+    becomes a tree when nothing within ``_GAP_WINDOW`` spacings is higher
+    (a top of its own, not the flank of a tree beside the gap) and it lies
+    at least ``_GAP_EDGE`` spacings inside the raster; a gap top within
+    ``_GAP_SEPARATION`` spacings of a higher one is dropped.  The tree's
+    position is the centroid of the cells within ``_GAP_TOP_RADIUS``
+    spacings of its top and at most ``_GAP_TOP_DEPTH`` m below it that
+    connect to it.  The segment holding the top is shared with its tree by
+    distance; a gap outside every segment becomes the new tree's segment.
+    """
+    from scipy import ndimage
+
+    cell = float(grid.cell)
+    H, W = grid.shape
+    sp = float(spacing) / cell                                  # pixels
+    c0 = np.where(np.isfinite(chm), chm, 0.0).astype(np.float32)
+    canopy = c0 >= min_height
+    if len(tops.top_value):
+        free = np.ones((H, W), dtype=bool)
+        free[np.clip(tops.top_rc[:, 0].astype(np.int64), 0, H - 1),
+             np.clip(tops.top_rc[:, 1].astype(np.int64), 0, W - 1)] = False
+        void = canopy & (ndimage.distance_transform_edt(free) > factor * sp)
+        del free
+    else:
+        void = canopy
+    lab, n = ndimage.label(void, structure=np.ones((3, 3)))
+    del void, canopy
+    if not n:
+        return tops
+    area = np.bincount(lab.ravel(), minlength=n + 1)
+    light = ndimage.gaussian_filter(c0, _GAP_SIGMA * sp)
+    peaks = ndimage.maximum_position(light, lab, np.arange(1, n + 1))
+    w = max(1, int(round(_GAP_WINDOW * sp)))
+    yy, xx = np.mgrid[-w:w + 1, -w:w + 1]
+    disc = yy * yy + xx * xx <= w * w
+    R = int(round(_GAP_TOP_RADIUS * sp))
+    edge = _GAP_EDGE * sp
+    cand = []
+    for i, (r, c) in enumerate(peaks, start=1):
+        if area[i] < _VOID_AREA * sp * sp or c0[r, c] < min_height:
+            continue
+        if r < edge or c < edge or r >= H - edge or c >= W - edge:
+            continue
+        r0, r1, q0, q1 = max(0, r - w), min(H, r + w + 1), max(0, c - w), min(W, c + w + 1)
+        window = disc[r0 - r + w:r1 - r + w, q0 - c + w:q1 - c + w]
+        if light[r, c] < light[r0:r1, q0:q1][window].max():
+            continue
+        r0, r1, q0, q1 = max(0, r - R), min(H, r + R + 1), max(0, c - R), min(W, c + R + 1)
+        near, _ = ndimage.label(light[r0:r1, q0:q1] >= light[r, c] - _GAP_TOP_DEPTH)
+        rr, cc = np.nonzero(near == near[r - r0, c - q0])
+        cand.append((float(light[r, c]), rr.mean() + r0 + 0.5, cc.mean() + q0 + 0.5, r, c, i))
+    cand.sort(key=lambda t: -t[0])
+    taken = []
+    for t in cand:
+        if all((t[1] - u[1]) ** 2 + (t[2] - u[2]) ** 2 > (_GAP_SEPARATION * sp) ** 2 for u in taken):
+            taken.append(t)
+    if not taken:
+        return tops
+    k = len(tops.top_value)
+    seg = tops.seg.copy()
+    pos = np.array([[t[1], t[2]] for t in taken])
+    host = np.array([seg[t[3], t[4]] for t in taken], dtype=np.int64)
+    new_ids = np.arange(k + 1, k + 1 + len(taken), dtype=seg.dtype)
+    outside = np.flatnonzero(host == 0)
+    boxes = ndimage.find_objects(lab) if len(outside) else []
+    for j in outside:                      # a gap outside every segment: its free cells
+        sl = boxes[taken[j][5] - 1]
+        sub = seg[sl]
+        sub[(lab[sl] == taken[j][5]) & (sub == 0)] = new_ids[j]
+    inside = host > 0
+    if inside.any():
+        seg = _share_segments(seg, tops.top_rc, host[inside], pos[inside], new_ids[inside])
+    top_rc = np.vstack([tops.top_rc, pos])
+    top_value = np.r_[tops.top_value, [tops.smoothed[t[3], t[4]] for t in taken]]
+    orphan = np.r_[tops.orphan, np.ones(len(taken), dtype=bool)]
+    seg, top_rc, top_value, orphan = _ordered(seg, top_rc, top_value.astype(np.float64), orphan)
+    return replace(tops, seg=seg, top_rc=top_rc, top_value=top_value, orphan=orphan,
+                   n_gaps=tops.n_gaps + len(taken))
+
+
+def _share_segments(seg, top_rc, host, pos, new_ids):
+    """Each segment in ``host`` shared by distance between its top and the new tops ``pos``
+    (pixel units) that it holds, which take the labels ``new_ids``; ``seg`` is changed."""
+    from scipy import ndimage
+
     boxes = ndimage.find_objects(seg)
-    for sid in np.unique(host[taken]):
-        mine = taken[host[taken] == sid]
+    for sid in np.unique(host):
+        mine = host == sid
         sl = boxes[sid - 1]
         sub = seg[sl]
         inside = sub == sid
         rr, cc = np.nonzero(inside)
         rr = rr + 0.5 + sl[0].start
         cc = cc + 0.5 + sl[1].start
-        tops = np.vstack([top_rc[sid - 1], pos[mine]])
-        d2 = (rr[:, None] - tops[None, :, 0]) ** 2 + (cc[:, None] - tops[None, :, 1]) ** 2
-        owner = np.argmin(d2, axis=1)
-        labels = np.array([sid] + [new_id[int(k)] for k in mine], dtype=seg.dtype)
-        sub[inside] = labels[owner]
-    top_rc = np.vstack([top_rc, pos[taken]])
-    top_value = np.r_[top_value, s[mr[taken], mc[taken]].astype(np.float64)]
-    orphan = np.r_[none, np.ones(len(taken), dtype=bool)]
-    return seg, top_rc, top_value, orphan
+        centres = np.vstack([top_rc[sid - 1], pos[mine]])
+        d2 = (rr[:, None] - centres[None, :, 0]) ** 2 + (cc[:, None] - centres[None, :, 1]) ** 2
+        labels = np.r_[np.array([sid], dtype=seg.dtype), new_ids[mine]]
+        sub[inside] = labels[np.argmin(d2, axis=1)]
+    return seg
 
 
 def _absorb_fragments(seg, top_rc, top_value, max_area, max_dist):
