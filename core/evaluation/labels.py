@@ -17,7 +17,7 @@ from typing import List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from ..errors import InputError
-from ..io.raster import _rotated
+from ..io import is_rotated
 from ..progress import as_monitor
 
 _CHUNK = 1 << 22  # values per chunk in streaming passes (~4M)
@@ -254,7 +254,7 @@ def _check_geotransform(geotransform) -> tuple:
         raise InputError("The raster has no valid geotransform; georeference it first.")
     if gt[1] == 0.0 or gt[5] == 0.0 or not all(map(math.isfinite, gt)):
         raise InputError("The raster's cell size is zero or not finite; check its georeferencing.")
-    if _rotated(gt):
+    if is_rotated(gt):
         raise InputError(
             "The raster is rotated or sheared (its geotransform has rotation "
             "terms). Warp it to a north-up grid first with 'Warp (reproject)'."

@@ -28,6 +28,7 @@ from .raster import (
     HEIGHT_NODATA,
     GridSpec,
     RasterInfo,
+    is_rotated,
     raster_info,
     read_raster,
     read_raster_over,
@@ -42,6 +43,6 @@ __all__ = [
     "Units", "crs_of_header", "crs_to_wkt", "units",
     "HEIGHT_DIMENSION", "PointCloud", "all_or_nothing", "atomic_output", "check_input_path", "check_output_folder",
     "check_output_path", "header_of", "open_chunks", "read_cloud", "read_points", "write_cloud",
-    "DEFAULT_GRID_BUDGET", "HEIGHT_NODATA", "GridSpec", "RasterInfo", "raster_info", "read_raster",
+    "DEFAULT_GRID_BUDGET", "HEIGHT_NODATA", "GridSpec", "RasterInfo", "is_rotated", "raster_info", "read_raster",
     "read_raster_over", "read_raster_window", "snapped_grid", "write_binary_map", "write_geotiff", "write_height_raster",
 ]

@@ -34,6 +34,7 @@ __all__ = [
     "raster_info",
     "read_raster_window",
     "write_binary_map",
+    "is_rotated",
 ]
 
 #: Default memory budget (bytes) for one in-memory grid band.
@@ -222,8 +223,19 @@ def read_raster(path: str, band: int = 1):
 _ROTATION_TOLERANCE = 1e-9
 
 
-def _rotated(gt) -> bool:
-    """Whether a GDAL geotransform has rotation or shear terms beyond rounding."""
+def is_rotated(gt) -> bool:
+    """Whether a GDAL geotransform has rotation or shear terms beyond rounding.
+
+    Parameters
+    ----------
+    gt : sequence of 6 floats
+        A GDAL geotransform ``(x0, dx, rx, y0, ry, dy)``.
+
+    Returns
+    -------
+    bool
+        True when ``rx`` or ``ry`` exceeds the tolerance relative to the cell size.
+    """
     return (abs(gt[2]) > _ROTATION_TOLERANCE * abs(gt[1])
             or abs(gt[4]) > _ROTATION_TOLERANCE * abs(gt[5]))
 
@@ -272,7 +284,7 @@ def read_height_grid(path: str, band: int = 1, what: str = "canopy height model"
         A rotated grid, non-square cells, or only nodata cells.
     """
     values, gt, wkt = read_raster(path, band)
-    if _rotated(gt):
+    if is_rotated(gt):
         raise InputError(f"The {what} is rotated; warp it to a north-up grid first "
                          "('Warp (reproject)').")
     cx, cy = abs(gt[1]), abs(gt[5])
@@ -500,7 +512,7 @@ def read_raster_over(path: str, xmin: float, ymin: float, xmax: float, ymax: flo
     """
     info = raster_info(path, band)
     gt = [float(v) for v in info.geotransform]
-    if _rotated(gt) or gt[1] == 0 or gt[5] == 0:
+    if is_rotated(gt) or gt[1] == 0 or gt[5] == 0:
         raise InputError(
             f"The raster '{path}' is rotated. Warp it to a north-up grid first "
             "(Raster > Projections > Warp).")
