@@ -61,13 +61,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Optional, Tuple
+from typing import Callable, Optional
 
 import numpy as np
 
 from .._compiled.jit import kernels
 from ..errors import InputError, MemoryBudgetError
 from ..progress import as_monitor
+from .surface import NodeSurface
 
 __all__ = [
     "AdaptiveGround",
@@ -198,30 +199,13 @@ class AdaptiveGround:
 
 
 @dataclass(frozen=True, eq=False)
-class TerrainSurface:
-    """The terrain surface as a grid of nodes.
+class TerrainSurface(NodeSurface):
+    """The adaptive filter's terrain surface on its grid of nodes.
 
-    Attributes
-    ----------
-    x0, y0 : float
-        Coordinates of node ``(0, 0)`` (minimum x, minimum y).
-    resolution : float
-        Distance between nodes (m).
-    heights : ndarray, shape (ny, nx), float64
-        ``heights[j, i]`` at ``x0 + i * resolution``, ``y0 + j * resolution``;
-        **row 0 is the minimum y** (south): flip with ``heights[::-1]`` for a
-        north-up image.
+    The fields (``x0``, ``y0``, ``resolution``, ``heights`` with row 0 south)
+    are those of :class:`~grove.core.ground.surface.NodeSurface`; the heights
+    between the nodes are interpolated bilinearly.
     """
-
-    x0: float
-    y0: float
-    resolution: float
-    heights: np.ndarray
-
-    @property
-    def shape(self) -> Tuple[int, int]:
-        """``(ny, nx)``."""
-        return self.heights.shape
 
     def height_at(self, x, y) -> np.ndarray:
         """Surface height at ``(x, y)``, interpolated bilinearly.

@@ -85,7 +85,7 @@ import os
 import threading
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass, replace
-from typing import Sequence, Tuple
+from typing import Sequence
 
 import numpy as np
 
@@ -94,6 +94,7 @@ from .._compiled.jit import kernels
 from ..errors import InputError, MemoryBudgetError
 from ..progress import as_monitor
 from .clothsim import SequentialCloth
+from .surface import NodeSurface
 
 __all__ = [
     "CSF",
@@ -260,30 +261,13 @@ class CSF:
 
 
 @dataclass(frozen=True, eq=False)
-class ClothSurface:
-    """The final cloth, in real (not inverted) heights.
+class ClothSurface(NodeSurface):
+    """The final cloth, in real (not inverted) heights, on its grid of particles.
 
-    Attributes
-    ----------
-    x0, y0 : float
-        Coordinates of node ``(0, 0)``: the minimum-x, minimum-y node.
-    resolution : float
-        Distance between nodes (m).
-    heights : ndarray, shape (ny, nx), float64
-        ``heights[j, i]`` is the cloth height at ``x0 + i * resolution``,
-        ``y0 + j * resolution``.  **Row 0 is the minimum y** (south); flip
-        with ``heights[::-1]`` for a north-up image.
+    The fields (``x0``, ``y0``, ``resolution``, ``heights`` with row 0 south)
+    are those of :class:`~grove.core.ground.surface.NodeSurface`; the heights
+    between the nodes are interpolated as the official library does.
     """
-
-    x0: float
-    y0: float
-    resolution: float
-    heights: np.ndarray
-
-    @property
-    def shape(self) -> Tuple[int, int]:
-        """``(ny, nx)``."""
-        return self.heights.shape
 
     def height_at(self, x, y) -> np.ndarray:
         """Cloth height at ``(x, y)``, interpolated bilinearly.
