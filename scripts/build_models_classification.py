@@ -12,10 +12,8 @@ Run with the project's Python: ``.venv/bin/python scripts/build_models_classific
 """
 
 import os
-import sys
-import tempfile
 
-from _model_util import order_parameters  # noqa: E402  (scripts/ is on sys.path)
+from _model_util import ModelBuilder, start_qgis, write_model  # noqa: E402  (scripts/ is on sys.path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS = os.path.join(ROOT, "models")
@@ -24,35 +22,14 @@ MODEL_FILE = "classify_multiscale.model3"
 
 
 
-def _start_qgis():
-    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from qgis.core import QgsApplication
-
-    app = QgsApplication([], False)
-    app.initQgis()
-    sys.path.insert(0, "/usr/share/qgis/python/plugins")
-    from processing.core.Processing import Processing
-
-    Processing.initialize()
-    from grove.plugin import GrovePlugin
-
-    plugin = GrovePlugin(None)
-    plugin.initProcessing()
-    return app, plugin
-
-
 def build_model(path):
     from grove.algorithms import _compat
     from qgis.core import (
         QgsProcessingModelAlgorithm,
-        QgsProcessingModelChildAlgorithm,
-        QgsProcessingModelOutput,
-        QgsProcessingModelParameter,
         QgsProcessingParameterFile,
         QgsProcessingParameterNumber,
     )
     from qgis.core import QgsProcessingModelChildParameterSource as Src
-    from qgis.PyQt.QtCore import QPointF
 
     model = QgsProcessingModelAlgorithm("Voxel filter and classify (model)", "Classification",
                                         "classification")
@@ -73,14 +50,8 @@ def build_model(path):
                       "class is chosen; 0 = off. 1.0 as in grove:classifymultiscale."),
         "ALG_CREATOR": "Grove",
     })
-    y = 80.0
-
-    def add_param(param, x=120.0):
-        nonlocal y
-        comp = QgsProcessingModelParameter(param.name())
-        comp.setPosition(QPointF(x, y))
-        y += 70.0
-        model.addModelParameter(param, comp)
+    b = ModelBuilder(model)
+    add_param = b.param
 
     add_param(QgsProcessingParameterFile(
         "INPUT", "Input point cloud", behavior=_compat.FILE_BEHAVIOR_FILE,
@@ -97,25 +68,7 @@ def build_model(path):
         "SMOOTHING", "Smoothing cell (m, 0 = off)", type=_compat.NUMBER_DOUBLE,
         defaultValue=1.0, minValue=0.0))
 
-    def child(alg_id, child_id, x, y_pos, sources, outputs=None):
-        c = QgsProcessingModelChildAlgorithm(alg_id)
-        c.setChildId(child_id)
-        c.setDescription(child_id)
-        c.setPosition(QPointF(x, y_pos))
-        for name, src in sources.items():
-            c.addParameterSources(name, [src])
-        if outputs:
-            outs = {}
-            for out_name, (child_out, label) in outputs.items():
-                o = QgsProcessingModelOutput(out_name, label)
-                o.setChildId(child_id)
-                o.setChildOutputName(child_out)
-                o.setPosition(QPointF(x + 220.0, y_pos + 40.0 * len(outs)))
-                outs[out_name] = o
-            c.setModelOutputs(outs)
-        model.addChildAlgorithm(c)
-        return c
-
+    child = b.child
     child("grove:voxelfilter", "Voxel filter", 420.0, 80.0, {
         "INPUT": Src.fromModelParameter("INPUT"),
         "VOXEL_SIZE": Src.fromModelParameter("VOXEL_SIZE"),
@@ -129,24 +82,11 @@ def build_model(path):
         "CORE_SPACING": Src.fromStaticValue(0.0),
         "SMOOTHING": Src.fromModelParameter("SMOOTHING"),
     }, {"Classified": ("OUTPUT", "Classified point cloud")})
-    model.updateDestinationParameters()
-    order_parameters(model)
-    if hasattr(model, "validate"):
-        ok, errors = model.validate()
-        if not ok:
-            raise SystemExit("The model is not valid: " + "; ".join(errors))
-    tmp = tempfile.NamedTemporaryFile(suffix=".model3", dir=os.path.dirname(path), delete=False)
-    tmp.close()
-    if not model.toFile(tmp.name):
-        os.unlink(tmp.name)
-        raise SystemExit(f"Could not write {path}")
-    os.chmod(tmp.name, 0o644)
-    os.replace(tmp.name, path)
-    return path
+    return write_model(model, path)
 
 
 def main():
-    app, plugin = _start_qgis()
+    app, plugin = start_qgis()
     os.makedirs(MODELS, exist_ok=True)
     print(build_model(os.path.join(MODELS, MODEL_FILE)))
     del plugin

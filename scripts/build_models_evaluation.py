@@ -16,7 +16,7 @@ Run:  .venv/bin/python scripts/build_models_evaluation.py   (regenerates the fil
 import os
 import sys
 
-from _model_util import order_parameters  # noqa: E402  (scripts/ is on sys.path)
+from _model_util import start_qgis, write_model  # noqa: E402  (scripts/ is on sys.path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODEL_PATH = os.path.join(ROOT, "models", "orchard_evaluation.model3")
@@ -43,31 +43,6 @@ EXPOSED = {
 }
 
 
-
-
-def _app():
-    from qgis.core import QgsApplication
-
-    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    app = QgsApplication.instance()
-    if app is None:
-        app = QgsApplication([], False)
-        app.initQgis()
-    return app
-
-
-def _provider():
-    from qgis.core import QgsApplication
-
-    sys.path.insert(0, os.path.join(ROOT, ".build", "plugins"))
-    registry = QgsApplication.processingRegistry()
-    if registry.providerById("grove") is None:
-        from grove.plugin import GrovePlugin
-
-        plugin = GrovePlugin(None)
-        plugin.initProcessing()
-        _provider.plugin = plugin
-    return registry.providerById("grove")
 
 
 def build_model():
@@ -193,19 +168,13 @@ def build_model():
 
     model.addChildAlgorithm(om)
     model.addChildAlgorithm(ev)
-    model.updateDestinationParameters()
-    order_parameters(model)
     return model
 
 
 def main():
-    _app()
-    _provider()
-    model = build_model()
+    app, plugin = start_qgis()
     os.makedirs(os.path.dirname(MODEL_PATH), exist_ok=True)
-    if not model.toFile(MODEL_PATH):
-        raise SystemExit(f"could not write {MODEL_PATH}")
-    print(f"wrote {MODEL_PATH}")
+    print(f"wrote {write_model(build_model(), MODEL_PATH)}")
     return 0
 
 

@@ -22,7 +22,7 @@ import os
 import sys
 import tempfile
 
-from _model_util import order_parameters  # noqa: E402  (scripts/ is on sys.path)
+from _model_util import ModelBuilder, start_qgis, write_model  # noqa: E402  (scripts/ is on sys.path)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS = os.path.join(ROOT, "models")
@@ -47,23 +47,6 @@ def _enum(scoped_name, member, legacy_owner, legacy_name):
     if enum is not None and hasattr(enum, member):
         return getattr(enum, member)
     return getattr(legacy_owner, legacy_name)
-
-
-def _start_qgis():
-    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-    from qgis.core import QgsApplication
-
-    app = QgsApplication([], False)
-    app.initQgis()
-    sys.path.insert(0, "/usr/share/qgis/python/plugins")
-    from processing.core.Processing import Processing
-
-    Processing.initialize()
-    from grove.plugin import GrovePlugin
-
-    plugin = GrovePlugin(None)
-    plugin.initProcessing()
-    return app, plugin
 
 
 #: Grove's class codes used with a classifier (grove.core.classes.GROUND / PALM_CLASS)
@@ -95,45 +78,6 @@ def _new_model(name, help_content):
     model = QgsProcessingModelAlgorithm(name, "Trees", "trees")
     model.setHelpContent(dict(help_content, ALG_CREATOR="Grove"))
     return model
-
-
-class _Builder:
-    """Adds parameters (one column) and children (a second column) to a model."""
-
-    def __init__(self, model):
-        self.model = model
-        self.y = 80.0
-
-    def param(self, param, x=120.0):
-        from qgis.core import QgsProcessingModelParameter
-        from qgis.PyQt.QtCore import QPointF
-
-        comp = QgsProcessingModelParameter(param.name())
-        comp.setPosition(QPointF(x, self.y))
-        self.y += 70.0
-        self.model.addModelParameter(param, comp)
-
-    def child(self, alg_id, child_id, x, y_pos, sources, outputs=None):
-        from qgis.core import QgsProcessingModelChildAlgorithm, QgsProcessingModelOutput
-        from qgis.PyQt.QtCore import QPointF
-
-        c = QgsProcessingModelChildAlgorithm(alg_id)
-        c.setChildId(child_id)
-        c.setDescription(child_id)
-        c.setPosition(QPointF(x, y_pos))
-        for name, src in sources.items():
-            c.addParameterSources(name, [src])
-        if outputs:
-            outs = {}
-            for out_name, (child_out, label) in outputs.items():
-                o = QgsProcessingModelOutput(out_name, label)
-                o.setChildId(child_id)
-                o.setChildOutputName(child_out)
-                o.setPosition(QPointF(x + 220.0, y_pos + 40.0 * len(outs)))
-                outs[out_name] = o
-            c.setModelOutputs(outs)
-        self.model.addChildAlgorithm(c)
-        return c
 
 
 def _common_params(b, with_model):
@@ -198,24 +142,6 @@ def _chm_and_pouring_children(b, source_child, dsm_classes, y0):
             {"Palms": ("OUTPUT_TREES", "Palms"), "Crowns": ("OUTPUT_CROWNS", "Crowns")})
 
 
-def _write_model(model, path):
-    model.updateDestinationParameters()
-    order_parameters(model)
-    if hasattr(model, "validate"):
-        ok, errors = model.validate()
-        if not ok:
-            raise SystemExit(f"The model {os.path.basename(path)} is not valid: "
-                             + "; ".join(errors))
-    tmp = tempfile.NamedTemporaryFile(suffix=".model3", dir=os.path.dirname(path), delete=False)
-    tmp.close()
-    if not model.toFile(tmp.name):
-        os.unlink(tmp.name)
-        raise SystemExit(f"Could not write {path}")
-    os.chmod(tmp.name, 0o644)
-    os.replace(tmp.name, path)
-    return path
-
-
 def build_model(path):
     """``palm_inventory.model3``: voxel filter -> CSF -> CHM -> pouring."""
     from qgis.core import QgsProcessingModelChildParameterSource as Src
@@ -231,7 +157,7 @@ def build_model(path):
         "'Palm inventory from a UAV point cloud' it always reclassifies the ground and "
         "writes the thinned and the classified cloud to temporary files. With a trained "
         "point classifier use 'Palm inventory with a trained classifier (model)'.")))
-    b = _Builder(model)
+    b = ModelBuilder(model)
     _common_params(b, with_model=False)
     _voxel_child(b)
     b.child("grove:csfground", "Classify ground", 420.0, 230.0, {
@@ -244,7 +170,7 @@ def build_model(path):
         "SLOPE_SMOOTHING": Src.fromStaticValue(False),
     })
     _chm_and_pouring_children(b, "Classify ground", "", 380.0)
-    return _write_model(model, path)
+    return write_model(model, path)
 
 
 def build_classified_model(path):
@@ -278,7 +204,7 @@ def build_classified_model(path):
             "vegetation, are left out of the canopy). Train it on clouds thinned with the "
             "same voxel size."),
     ))
-    b = _Builder(model)
+    b = ModelBuilder(model)
     _common_params(b, with_model=True)
     _voxel_child(b)
     b.child("grove:classifymultiscale", "Classify points", 420.0, 230.0, {
@@ -291,7 +217,7 @@ def build_classified_model(path):
         "CORE_SPACING": Src.fromStaticValue(0.0),
     })
     _chm_and_pouring_children(b, "Classify points", str(PALM_CLASS), 380.0)
-    return _write_model(model, path)
+    return write_model(model, path)
 
 
 def _save_style(layer, path):
@@ -415,7 +341,7 @@ def build_status_style(path):
 
 
 def main():
-    app, plugin = _start_qgis()
+    app, plugin = start_qgis()
     os.makedirs(MODELS, exist_ok=True)
     os.makedirs(STYLES, exist_ok=True)
     print(build_model(os.path.join(MODELS, "palm_inventory.model3")))
