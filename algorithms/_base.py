@@ -431,13 +431,13 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
                 "counted as ground (MIN_OBSTACLE_HEIGHT; 0 turns this off).").format(
                 count, params.min_obstacle_height_used, params.obstacle_radius))
 
-    def report_gap_tops(self, feedback, det, params):
-        """Log how many trees the gap tops (GAP_DISTANCE) added."""
-        if params.gap_distance > 0 and det.crown_scale is not None and det.crown_scale.valid:
+    def report_gap_tops(self, feedback, count, params, scale):
+        """Log how many trees the gap tops (GAP_DISTANCE) added, at the crown scale ``scale``."""
+        if params.gap_distance > 0 and scale is not None and scale.valid:
             feedback.pushInfo(self.tr(
                 "Gap tops: {0} added where the canopy lay more than {1:g} crown spacings "
                 "({2:.2f} m) from every tree (GAP_DISTANCE; 0 turns this off).").format(
-                det.n_gaps, params.gap_distance, params.gap_distance * det.crown_scale.spacing))
+                count, params.gap_distance, params.gap_distance * scale.spacing))
 
     def report_crown_scale(self, feedback, scale, text=None):
         """Log the crown spacing a detection used (and the planting grid, when that set it)."""

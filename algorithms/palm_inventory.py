@@ -131,7 +131,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
         feedback.pushInfo(self.tr("Gaussian window {0:.2f} m (sigma {1:.2f} m).").format(
             det.smoothing_window_used, det.smoothing_window_used / 6))
         self.report_crown_scale(feedback, det.crown_scale)
-        self.report_gap_tops(feedback, det, params.pouring)
+        self.report_gap_tops(feedback, det.n_gaps, params.pouring, det.crown_scale)
         if result.terrain_checked > 0.01 or result.terrain_dropped:
             feedback.pushInfo(self.tr(
                 "The cloth lay more than 1 m below the checked terrain on {0:.0%} of the area (steep "

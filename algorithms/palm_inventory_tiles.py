@@ -112,6 +112,8 @@ class PalmInventoryTilesAlgorithm(GroveAlgorithm):
         n = result.extra["trees"]
         self.report_crown_scale(feedback, result.extra.get("crown_scale"), self.tr(
             "Crown spacing estimated on the fullest tile and used by every tile: {0:.2f} m."))
+        self.report_gap_tops(feedback, result.extra["gap_tops"], params.pouring,
+                             result.extra.get("crown_scale"))
         feedback.pushInfo(self.tr("{0} tiles, {1} points; ground from {2}; {3} palms.").format(
             len(result.tiles), result.points, ", ".join(result.extra["ground_sources"]), n))
         if result.extra["ground_sources"] and len(result.extra["ground_sources"]) > 1:

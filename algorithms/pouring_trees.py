@@ -71,7 +71,7 @@ class PouringTreesAlgorithm(GroveAlgorithm):
         feedback.pushInfo(self.tr("CHM: {0} x {1} cells; Gaussian window {2:.2f} m (sigma {3:.2f} m).").format(
             det.grid.width, det.grid.height, det.smoothing_window_used, det.smoothing_window_used / 6))
         self.report_crown_scale(feedback, det.crown_scale)
-        self.report_gap_tops(feedback, det, params)
+        self.report_gap_tops(feedback, det.n_gaps, params, det.crown_scale)
         if len(det) == 0:
             self.warn(feedback, self.tr(
                 "No tree top reaches the minimum height of {0:g} m: the outputs are empty. "

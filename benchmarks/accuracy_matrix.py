@@ -66,6 +66,9 @@ SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data", "trees"))
 TUNING_SEEDS = (1, 2, 3, 4, 5, 6, 7, 8, 9, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115,
                 116, 117, 118)
 VALIDATION_SEEDS = (119, 120, 121)   # since session 20 (104-118 are tuning)
+#: Seeds that have been used once since (session 20): 122-123 for the whole unclassified chain,
+#: 124-126 for the gap tops' final form (docs/accuracy.md).  A next change needs 127 or more.
+USED_SEEDS = (122, 123, 124, 125, 126)
 #: Real plots used to choose the generic defaults; the others are validation.
 REAL_TUNING = ("TEAK_043", "TEAK_044", "TEAK_045", "TEAK_046", "UAS_10", "UAS_16", "UAS_21",
                "UAS_22")

@@ -464,7 +464,7 @@ palminventory: >-
   much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
   plantation: on 240 fresh validation scenes the choice raised 10 and lowered none. The log reports
   the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale finds its palms' tops once more (the
-  crowns are drawn only for the scale kept): 2.1-2.6 times the detection's time, under a tenth of the
+  crowns are drawn only for the scale kept): 2.1-2.6 times the detection's time, 4-12 % of the
   inventory's on an unclassified cloud (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
   times <i>s(h)</i> at its height. 0: use the fixed radius.</dd><dt>Shape merging (SHAPE_MERGE,
@@ -506,8 +506,10 @@ palminventory: >-
   model smoothed with a sigma of 0.03 <i>s</i>) when nothing within 0.2 <i>s</i> is higher and it lies
   0.5 <i>s</i> inside the raster: a short palm beside palms several metres taller, whose top the
   smoothing and the blob markers lose. It is placed at the centre of the cells within 0.35 <i>s</i> and
-  1.5 m below its top, and shares the crown segment holding it by distance. These are the gaps that
-  SMOOTHING_CHOICES counts. On the 1075 tuning scenes it raised 59 and lowered 3 (by at most 0.017);
+  1.5 m below its top (no higher), and shares the crown segment holding it by distance. At 0.7 these
+  are the gaps that SMOOTHING_CHOICES counts. It needs a crown spacing estimated from 12 maxima or
+  more. On the 1075 tuning scenes it raised 59 and lowered 3 (by at most 0.012), on 192 fresh ones it
+  raised 15 and lowered none;
   the log says how many palms it added. 0 = off.</dd></dl><h3>Outputs</h3><p><b>Palms</b>
   (points) with tree_id, height (highest canopy height within the crown, m), crown_area (m²), crown_diameter
   (m) and rays_corrected; optionally the <b>crowns</b> (polygons) and the <b>canopy height model</b>.
@@ -573,7 +575,7 @@ pouringtrees: >-
   border points is sharper than <b>60°</b>. The corrected border points form the crown polygon.</dd><dt>Crown
   scale (SMOOTHING_SCALE, DEFAULT_SPACING; advanced, default 0.08 and 6 m)</dt><dd>Used by the blob
   markers (on by default) and whatever is automatic (a smoothing window of 0, TOP_WINDOW, SHAPE_MERGE,
-  FRAGMENT_AREA or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
+  FRAGMENT_AREA, GAP_DISTANCE or a maximum crown radius of 0). The crown spacing <i>s</i> is estimated from the CHM: the spacing
   sqrt(canopy area / number of maxima) of the maxima of the CHM smoothed with a sigma of 0.18 <i>s</i>
   (a fixed point), at least 0.9 times the median distance between neighbouring maxima (or the square
   root of the area per tree of a planting grid, where the canopy shows one, also a grid far above the
@@ -886,7 +888,7 @@ palminventorytiles: >-
   (MIN_TOP_DISTANCE default 0.35), markers without a top (ORPHAN_DISTANCE default 0.6,
   ORPHAN_DROP default 1 m), low crowns (LOW_TOP_DEPTH default 0.5 m) and gap tops (GAP_DISTANCE
   default 0.7; advanced)</dt><dd>As in
-  grove:palminventory.</dd><dt>Tile size (TILE_SIZE; m, default
+  grove:palminventory; the log counts the gap tops of the tiles' cores.</dd><dt>Tile size (TILE_SIZE; m, default
   0 = automatic)</dt><dd>Snapped to a multiple of the resolution and the voxel size, so that the tiles'
   canopy height models lie on one grid. 0 chooses the largest tile whose buffered points and cells
   need about 2 GiB of memory; a tile size whose estimate exceeds a worker's memory is refused before

@@ -1,6 +1,6 @@
 """Palm inventory on members of the plantation family that are not the demo scene (issue 14).
 
-Seed 300 (neither a tuning seed, 1-9 and 104-115, nor a validation seed, 116-118), 72 m scenes,
+Seed 300 (neither a tuning seed, 1-9 and 104-118, nor a validation seed, 119-121), 72 m scenes,
 the truth's ground classes; matched within 2 m against every tree (palms and broadleaf).
 Measured: MA 1.0 for all five, 0.986 for the visible spear; positions 0.09-0.23 m.
 docs/accuracy.md has the whole family over the validation seeds.

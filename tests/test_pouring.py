@@ -585,6 +585,32 @@ def test_a_gap_in_the_canopy_gets_a_palm_of_its_own():
     assert core.detect_trees(low, g, no_low).n_gaps == 0
 
 
+def test_a_gap_top_needs_half_a_spacing_inside_the_raster_and_is_flagged():
+    """The young palm's gap with the raster cut 3 m west of it (under 0.5 crown spacings, 4 m):
+    no gap top, since its neighbours beyond the edge are unknown.  Cut 6 m west of it (clear of
+    the pieces of the cut crowns west of it, which become trees at the edge 4.9 m away when the
+    cut is at 5 m), the gap top is found.  The flag marks it, and dropping it (as the terrain check drops trees) takes
+    the count with it."""
+    from grove.core.trees.palms import _drop_trees
+
+    chm, g, ref, (x, y), centre = _with_young_palm(4.3, 0.9)
+    no_low = replace(core.PALM_PARAMS, low_top_depth=0.0)
+    found = {}
+    for margin in (3.0, 6.0):
+        c0 = int(round((x - margin - g.xmin) / g.cell))
+        cut = core.GridSpec(g.xmin + c0 * g.cell, g.ymax, g.cell, g.width - c0, g.height)
+        det = core.detect_trees(chm[:, c0:], cut, no_low)
+        assert det.crown_scale.n_maxima >= 12
+        found[margin] = det
+    assert found[3.0].n_gaps == 0 and not found[3.0].gap.any()
+    det = found[6.0]
+    assert det.n_gaps == 1 and det.gap.sum() == 1
+    young = int(np.flatnonzero(det.gap)[0])
+    assert np.hypot(det.x[young] - x, det.y[young] - y) < 0.05
+    kept = _drop_trees(det, ~det.gap)
+    assert len(kept) == len(det) - 1 and kept.n_gaps == 0 and not kept.gap.any()
+
+
 def test_a_gap_distance_beyond_two_spacings_is_refused_by_name(tmp_path, run_alg):
     from qgis.core import QgsProcessingException
 

@@ -408,6 +408,7 @@ class PalmJob(_Job):
                   local_id=det.tree_id[idx])
         scale = det.crown_scale
         summary.update(trees=int(idx.size), ground_source=result.ground_source,
+                       gap_tops=0 if det.gap is None else int(det.gap[idx].sum()),
                        notes=list(result.notes),
                        terrain_dropped=int(np.count_nonzero(_core_mask(
                            result.dropped_xy[:, 0], result.dropped_xy[:, 1], self.core_crs))),

@@ -130,7 +130,8 @@ def minimum_buffer(kind: str, params) -> float:
     window = p.smoothing_window if p.smoothing_window > 0 else \
         6 * max((p.smoothing_scale,) + tuple(p.smoothing_choices)) * s     # the widest choice
     top = p.top_window * s if p.top_window > 0 else p.top_radius
-    return max(20.0, 2 * radius + 0.5 * window + top)
+    gaps = (p.gap_distance + 0.5) * s if p.gap_distance > 0 else 0.0   # trees that close a gap
+    return max(20.0, 2 * radius + 0.5 * window + top, gaps)
 
 
 def estimate_tile_memory(kind: str, points: float, side: float, cells: Sequence[float]) -> float:
@@ -620,6 +621,7 @@ def _palm_steps(params, model_path, chm, folder, catalog, units, tiling, tiles, 
                   mon.sub(0.1 if estimated else 0.02, 1.0), log, paths, after if chm else None,
                   catalog.crs, first=first, waits=ahead)
     result.extra["trees"] = result.total("trees")
+    result.extra["gap_tops"] = result.total("gap_tops")
     result.extra["crown_scale"] = params.pouring.crown_scale
     checked = [(v.get("terrain_checked"), v.get("read", 0)) for v in result.summaries.values()
                if v.get("terrain_checked") is not None]

@@ -65,6 +65,10 @@ Heyder & Weinacker 2006) as used for oil palms by Kattenborn et al. (2014):
    its top on the smoothed surface — the CHM, or the surface model
    ``CHM + DTM`` when a DTM is given, so that a slope does not pull the
    tops downhill (a palm's centre rather than one arch).
+   With ``gap_distance`` (palms) each area of canopy that is still far from
+   every tree (a gap, as :func:`coverage_score` counts them at 0.7 ``s``)
+   gets a tree at its own top: a short palm beside much taller ones, whose
+   top the smoothing and the markers lose.
 5. **Ray correction.**  From each top ``n_rays`` rays run outwards over the
    smoothed CHM until they leave the tree's segment, reach
    ``max_crown_radius``, or cross a saddle: where the profile, having
@@ -139,8 +143,8 @@ __all__ = [
 
 # 8-neighbourhood: (drow, dcol)
 _OFFSETS = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
-#: at most this many smoothing choices (``PouringParams.smoothing_choices``; each runs the
-#: whole detection)
+#: at most this many smoothing choices (``PouringParams.smoothing_choices``; each finds its
+#: tops once more)
 _MAX_CHOICES = 8
 
 
@@ -192,7 +196,7 @@ def parse_smoothing_choices(spec) -> Tuple[float, ...]:
         out.add(k)
     if len(out) > _MAX_CHOICES:
         raise InputError(f"SMOOTHING_CHOICES has {len(out)} values; give at most {_MAX_CHOICES} "
-                         "(each one runs the whole detection).")
+                         "(each one finds the tops once more).")
     return tuple(sorted(out))
 
 
@@ -247,8 +251,9 @@ class PouringParams:
         scale suits every plantation (crowns much wider than their spacing
         want less smoothing than mixed stands), and the choice needs no
         reference trees.  Chosen on 759 tuning scenes of the plantation
-        family and validated on fresh seeds (docs/accuracy.md); it costs
-        the detection once per candidate.
+        family and validated on fresh seeds (docs/accuracy.md); each
+        candidate finds its tops once more (the crowns are drawn only for
+        the scale kept).
     scale_kappa : float
         The crown spacing is the spacing of the maxima at the smoothing
         ``scale_kappa * spacing`` (default 0.18; see :func:`estimate_crown_scale`).
@@ -321,7 +326,8 @@ class PouringParams:
         within 0.2 ``s`` and lies 0.5 ``s`` inside the raster: a short palm
         beside much taller ones, whose top the smoothing and the markers
         lose.  It is placed at the centroid of the cells within 0.35 ``s``
-        and 1.5 m below its top.  Needs the crown scale.
+        and 1.5 m below its top.  Needs a crown spacing estimated from 12
+        maxima or more (not an assumed one).
     top_depth : float
         The position of a tree is the centroid of its crown cells within this
         height (m) below its smoothed top, default 0.5 (palms 0.75).  0: the
@@ -586,6 +592,8 @@ class TreeDetection:
         (``orphan_distance``).
     n_gaps : int
         Trees added in gaps of the canopy (``gap_distance``).
+    gap : ndarray (n,), bool, or None
+        Which trees were added in gaps (None for a detection made before them).
     smoothing_window_used : float
         The Gaussian window (m, ``sigma = smoothing_window_used / 6``) that
         was used: ``SMOOTHING_USED`` of the algorithms.
@@ -613,6 +621,7 @@ class TreeDetection:
     crown_scale: Optional[CrownScale] = None
     n_orphans: int = 0
     n_gaps: int = 0
+    gap: Optional[np.ndarray] = None
 
     def __len__(self) -> int:
         return len(self.tree_id)
@@ -1901,7 +1910,8 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
             scale = replace(scale, smoothing_scale=tops.smoothing_scale)
     if tops is None:
         tops = _find_tops(chm, grid, params, scale, dtm, mon.sub(0.08, 0.6))
-    if params.gap_distance > 0 and scale is not None and scale.valid:
+    if (params.gap_distance > 0 and scale is not None and scale.valid
+            and scale.n_maxima >= _SCALE_MIN_MAXIMA):                  # not on an assumed spacing
         tops = _gap_tops(tops, chm, grid, scale.spacing, params.gap_distance, params.min_height)
     mon.check()
     det = _crowns(tops, chm, grid, params, scale, mon.sub(0.6, 1.0))
@@ -1917,13 +1927,13 @@ class _Tops:
     top_rc: np.ndarray         # (n, 2) position (row, col) of each tree
     top_value: np.ndarray      # (n,) smoothed height of each top
     orphan: np.ndarray         # (n,) bool: the top is a marker (blob or gap), not a maximum
+    gap: np.ndarray            # (n,) bool: the top was added in a gap (gap_distance)
     smoothed: np.ndarray       # (H, W) the smoothed CHM
     size: float                # smoothing window (px)
     rmax: float                # longest ray (m)
     smoothing_scale: float
     n_merged: int = 0
     n_markers: int = 0
-    n_gaps: int = 0
 
     def xy(self, grid: GridSpec) -> np.ndarray:
         """(n, 2) map positions of the tops."""
@@ -1931,15 +1941,16 @@ class _Tops:
                                 grid.ymax - self.top_rc[:, 0] * grid.cell])
 
 
-def _ordered(seg, top_rc, top_value, orphan):
-    """The tops relabelled north to south, then west to east."""
-    n = len(top_value)
+def _ordered(seg, top_rc, *per_top):
+    """The tops relabelled north to south, then west to east: ``seg, top_rc`` and each
+    array of ``per_top`` (one value per top) in the new order."""
+    n = len(top_rc)
     order = np.lexsort((top_rc[:, 1], top_rc[:, 0]))
     if np.array_equal(order, np.arange(n)):
-        return seg, top_rc, top_value, orphan
+        return (seg, top_rc) + per_top
     lut = np.zeros(n + 1, dtype=np.int32)
     lut[order + 1] = np.arange(1, n + 1, dtype=np.int32)
-    return lut[seg], top_rc[order], top_value[order], orphan[order]
+    return (lut[seg], top_rc[order]) + tuple(a[order] for a in per_top)
 
 
 def _find_tops(chm, grid, params, scale, dtm, mon) -> _Tops:
@@ -1998,6 +2009,7 @@ def _find_tops(chm, grid, params, scale, dtm, mon) -> _Tops:
     mon.report(1.0)
     return _Tops(seg=seg, top_rc=np.asarray(top_rc, dtype=np.float64).reshape(-1, 2),
                  top_value=np.asarray(top_value, dtype=np.float64), orphan=orphan,
+                 gap=np.zeros(n, dtype=bool),
                  smoothed=smoothed, size=float(size), rmax=float(rmax),
                  smoothing_scale=float(params.smoothing_scale), n_merged=int(n_merged),
                  n_markers=int(n_markers))
@@ -2017,7 +2029,8 @@ def _crowns(tops: _Tops, chm, grid, params, scale, mon) -> TreeDetection:
             crown_area=empty, crown_diameter=empty, crowns=np.zeros((0, R, 2)),
             radii=np.zeros((0, R)), corrected=np.zeros((0, R), bool),
             segments=np.zeros(grid.shape, np.int32), smoothed=smoothed, grid=grid, n_merged=0,
-            n_markers=tops.n_markers, smoothing_window_used=tops.size * cell, crown_scale=scale)
+            n_markers=tops.n_markers, smoothing_window_used=tops.size * cell, crown_scale=scale,
+            gap=np.zeros(0, dtype=bool))
     ids = np.arange(1, n + 1, dtype=np.int32)
     rmax = tops.rmax
     ray_params = params if rmax == params.max_crown_radius else _with_radius(params, rmax)
@@ -2057,7 +2070,7 @@ def _crowns(tops: _Tops, chm, grid, params, scale, mon) -> TreeDetection:
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
         n_merged=int(tops.n_merged), n_markers=int(tops.n_markers),
         smoothing_window_used=float(tops.size * cell), crown_scale=scale,
-        n_orphans=int(orphan.sum()) - tops.n_gaps, n_gaps=int(tops.n_gaps))
+        n_orphans=int(orphan.sum() - tops.gap.sum()), n_gaps=int(tops.gap.sum()), gap=tops.gap)
 
 
 #: an orphan's height: the highest CHM cell of its share of the segment within this many crown
@@ -2311,17 +2324,19 @@ _GAP_TOP_DEPTH = 1.5
 def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
     """Trees added in the gaps of a detection (``PouringParams.gap_distance``).
 
-    A gap is a connected area of canopy (cells at or above ``min_height``)
-    farther than ``factor * spacing`` from every tree and of at least
-    ``_VOID_AREA * spacing**2``, as :func:`coverage_score` counts them.
+    A gap is a connected area of canopy (cells at or above ``min_height``,
+    8-connected, at full resolution) farther than ``factor * spacing`` from
+    every tree and of at least ``_VOID_AREA * spacing**2``: the kind of gap
+    :func:`coverage_score` counts (at 0.7 spacings, on 0.5 m cells, away
+    from the raster's edges).
     Its highest cell on the CHM smoothed with sigma ``_GAP_SIGMA`` spacings
     becomes a tree when nothing within ``_GAP_WINDOW`` spacings is higher
     (a top of its own, not the flank of a tree beside the gap) and it lies
     at least ``_GAP_EDGE`` spacings inside the raster; a gap top within
     ``_GAP_SEPARATION`` spacings of a higher one is dropped.  The tree's
     position is the centroid of the cells within ``_GAP_TOP_RADIUS``
-    spacings of its top and at most ``_GAP_TOP_DEPTH`` m below it that
-    connect to it.  The segment holding the top is shared with its tree by
+    spacings (a disc) of its top, no higher than it and at most
+    ``_GAP_TOP_DEPTH`` m below it, that connect to it.  The segment holding the top is shared with its tree by
     distance; a gap outside every segment becomes the new tree's segment.
     """
     from scipy import ndimage
@@ -2353,7 +2368,7 @@ def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
     edge = _GAP_EDGE * sp
     cand = []
     for i, (r, c) in enumerate(peaks, start=1):
-        if area[i] < _VOID_AREA * sp * sp or c0[r, c] < min_height:
+        if area[i] < _VOID_AREA * sp * sp:
             continue
         if r < edge or c < edge or r >= H - edge or c >= W - edge:
             continue
@@ -2362,7 +2377,10 @@ def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
         if light[r, c] < light[r0:r1, q0:q1][window].max():
             continue
         r0, r1, q0, q1 = max(0, r - R), min(H, r + R + 1), max(0, c - R), min(W, c + R + 1)
-        near, _ = ndimage.label(light[r0:r1, q0:q1] >= light[r, c] - _GAP_TOP_DEPTH)
+        box = light[r0:r1, q0:q1]
+        dr, dc = np.ogrid[r0 - r:r1 - r, q0 - c:q1 - c]
+        near, _ = ndimage.label((dr * dr + dc * dc <= R * R) & (box >= light[r, c] - _GAP_TOP_DEPTH)
+                                & (box <= light[r, c]))       # a disc; a taller flank is not its top
         rr, cc = np.nonzero(near == near[r - r0, c - q0])
         cand.append((float(light[r, c]), rr.mean() + r0 + 0.5, cc.mean() + q0 + 0.5, r, c, i))
     cand.sort(key=lambda t: -t[0])
@@ -2389,9 +2407,10 @@ def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
     top_rc = np.vstack([tops.top_rc, pos])
     top_value = np.r_[tops.top_value, [tops.smoothed[t[3], t[4]] for t in taken]]
     orphan = np.r_[tops.orphan, np.ones(len(taken), dtype=bool)]
-    seg, top_rc, top_value, orphan = _ordered(seg, top_rc, top_value.astype(np.float64), orphan)
-    return replace(tops, seg=seg, top_rc=top_rc, top_value=top_value, orphan=orphan,
-                   n_gaps=tops.n_gaps + len(taken))
+    gap = np.r_[tops.gap, np.ones(len(taken), dtype=bool)]
+    seg, top_rc, top_value, orphan, gap = _ordered(seg, top_rc, top_value.astype(np.float64), orphan,
+                                                   gap)
+    return replace(tops, seg=seg, top_rc=top_rc, top_value=top_value, orphan=orphan, gap=gap)
 
 
 def _share_segments(seg, top_rc, host, pos, new_ids):
