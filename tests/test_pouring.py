@@ -611,19 +611,6 @@ def test_a_gap_top_needs_half_a_spacing_inside_the_raster_and_is_flagged():
     assert len(kept) == len(det) - 1 and kept.n_gaps == 0 and not kept.gap.any()
 
 
-def test_a_gap_distance_beyond_two_spacings_is_refused_by_name(tmp_path, run_alg):
-    from qgis.core import QgsProcessingException
-
-    chm, g = crowns_chm(TREES)
-    src = write_chm(tmp_path / "chm.tif", chm, g)
-    before = open(src, "rb").read()
-    out = tmp_path / "t.gpkg"
-    with pytest.raises(QgsProcessingException, match="GAP_DISTANCE must be 0 .off. or a fraction of the crown "
-                                                     "spacing up to 2, e.g. 0.7"):
-        run_alg("grove:pouringtrees", {"INPUT": src, "GAP_DISTANCE": 2.5, "OUTPUT_TREES": str(out)})
-    assert not out.exists() and open(src, "rb").read() == before
-
-
 def test_the_gap_tops_are_logged(tmp_path, run_alg, info_log):
     """grove:pouringtrees with GAP_DISTANCE 0.7 on the young-palm grid (low crowns off): the
     log says how many trees the gap tops added and at what distance."""
@@ -717,30 +704,23 @@ def test_algorithm_refuses_degrees_and_all_nodata(tmp_path, run_alg):
         run_alg("grove:pouringtrees", {"INPUT": empty, "OUTPUT_TREES": str(tmp_path / "t2.gpkg")})
 
 
-def test_a_low_top_depth_at_the_minimum_height_is_refused_by_name(tmp_path, run_alg):
+@pytest.mark.parametrize("values, message", [
+    ({"MIN_HEIGHT": 3.5, "LOW_TOP_DEPTH": 3.5},
+     "LOW_TOP_DEPTH must be 0 .off. or a number of metres under MIN_HEIGHT"),
+    ({"SMOOTHING_SIZE": 0, "SMOOTHING_CHOICES": "0.1, 12"},
+     "SMOOTHING_CHOICES: '12' is not a fraction of the crown spacing in .0, 1.. Give a comma list such as 0.09"),
+    ({"GAP_DISTANCE": 2.5}, "GAP_DISTANCE must be 0 .off. or a fraction of the crown spacing up to 2, e.g. 0.7"),
+])
+def test_bad_pouring_values_are_refused_by_name(tmp_path, run_alg, values, message):
+    """A value out of its range is refused with its name and a fix; no output, the input untouched."""
     from qgis.core import QgsProcessingException
 
     chm, g = crowns_chm(TREES)
     src = write_chm(tmp_path / "chm.tif", chm, g)
     before = open(src, "rb").read()
     out = tmp_path / "t.gpkg"
-    with pytest.raises(QgsProcessingException, match="LOW_TOP_DEPTH must be 0 .off. or a number of metres under MIN_HEIGHT"):
-        run_alg("grove:pouringtrees", {"INPUT": src, "MIN_HEIGHT": 3.5, "LOW_TOP_DEPTH": 3.5,
-                                       "OUTPUT_TREES": str(out)})
-    assert not out.exists() and open(src, "rb").read() == before
-
-
-def test_smoothing_choices_that_are_no_fractions_are_refused_by_name(tmp_path, run_alg):
-    from qgis.core import QgsProcessingException
-
-    chm, g = crowns_chm(TREES)
-    src = write_chm(tmp_path / "chm.tif", chm, g)
-    before = open(src, "rb").read()
-    out = tmp_path / "t.gpkg"
-    with pytest.raises(QgsProcessingException, match="SMOOTHING_CHOICES: '12' is not a fraction of the crown "
-                                                     "spacing in .0, 1.. Give a comma list such as 0.09"):
-        run_alg("grove:pouringtrees", {"INPUT": src, "SMOOTHING_SIZE": 0, "SMOOTHING_CHOICES": "0.1, 12",
-                                       "OUTPUT_TREES": str(out)})
+    with pytest.raises(QgsProcessingException, match=message):
+        run_alg("grove:pouringtrees", dict(values, INPUT=src, OUTPUT_TREES=str(out)))
     assert not out.exists() and open(src, "rb").read() == before
 
 
