@@ -585,6 +585,31 @@ def test_a_gap_in_the_canopy_gets_a_palm_of_its_own():
     assert core.detect_trees(low, g, no_low).n_gaps == 0
 
 
+def test_of_two_gap_tops_closer_than_half_a_spacing_the_higher_is_kept(monkeypatch):
+    """Palm 14 replaced by two small cones 3 m apart (tops 4.6 and 4.5 m, two separate gaps):
+    3 m is under 0.5 crown spacings (4 m), so only the higher cone gets a tree, at its top.
+    With the separation at 0.1 spacings both do."""
+    from grove.core.trees import pouring
+
+    chm, g, ref = _palm_grid()
+    xx, yy = np.meshgrid(*g.centres())
+    x, y = ref[14]
+    two = np.where(np.hypot(xx - x, yy - y) < 3.8, 0.2, chm).astype(np.float32)
+    for dx, top in ((-1.5, 4.6), (1.5, 4.5)):
+        d = np.hypot(xx - (x + dx), yy - y)
+        two = np.where(d < 1.4, np.maximum(two, top - 0.9 * d), two).astype(np.float32)
+    no_low = replace(core.PALM_PARAMS, low_top_depth=0.0)
+    det = core.detect_trees(two, g, no_low)
+    assert len(det) == 36 and det.n_gaps == 1
+    j = int(np.flatnonzero(det.gap)[0])
+    assert np.hypot(det.x[j] - (x - 1.5), det.y[j] - y) < 0.1 and det.height[j] == pytest.approx(4.6, abs=0.1)
+    assert len(core.detect_trees(two, g, replace(no_low, gap_distance=0.0))) == 35
+    monkeypatch.setattr(pouring, "_GAP_SEPARATION", 0.1)
+    both = core.detect_trees(two, g, no_low)
+    assert both.n_gaps == 2
+    assert np.sort(both.x[both.gap] - x) == pytest.approx([-1.5, 1.5], abs=0.1)
+
+
 def test_a_gap_top_needs_half_a_spacing_inside_the_raster_and_is_flagged():
     """The young palm's gap with the raster cut 3 m west of it (under 0.5 crown spacings, 4 m):
     no gap top, since its neighbours beyond the edge are unknown.  Cut 6 m west of it (clear of
