@@ -422,6 +422,7 @@ def test_palm_tiles_equal_the_single_cloud(scenes, palm_run):
     y = np.concatenate([b.y for b in batches])
     assert np.array_equal(ids, np.arange(1, len(ids) + 1))        # unique across the estate
     assert len(ids) == len(single.trees) == result.extra["trees"] > 100
+    assert result.extra["gap_tops"] == single.trees.n_gaps           # the cores' gap tops (GAP_DISTANCE)
     dist, nearest = cKDTree(np.c_[x, y]).query(np.c_[single.trees.x, single.trees.y])
     assert dist.max() < 0.1
     assert len(set(nearest.tolist())) == len(nearest)                # no tree twice at a seam
