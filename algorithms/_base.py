@@ -433,7 +433,7 @@ class GroveAlgorithm(QgsProcessingAlgorithm):
 
     def report_gap_tops(self, feedback, count, params, scale):
         """Log how many trees the gap tops (GAP_DISTANCE) added, at the crown scale ``scale``."""
-        if params.gap_distance > 0 and scale is not None and scale.valid:
+        if params.gap_distance > 0 and scale is not None and scale.estimated:       # as detect_trees
             feedback.pushInfo(self.tr(
                 "Gap tops: {0} added where the canopy lay more than {1:g} crown spacings "
                 "({2:.2f} m) from every tree (GAP_DISTANCE; 0 turns this off).").format(

@@ -627,9 +627,8 @@ def _drop_trees(trees: TreeDetection, keep: np.ndarray) -> TreeDetection:
         return trees
     lut = np.zeros(len(trees) + 1, dtype=np.int32)
     lut[1:][keep] = np.arange(1, int(keep.sum()) + 1, dtype=np.int32)
-    gap = None if trees.gap is None else trees.gap[keep]
     return replace(trees, tree_id=np.arange(1, int(keep.sum()) + 1, dtype=np.int32),
-                   gap=gap, n_gaps=trees.n_gaps if gap is None else int(gap.sum()),
+                   gap=None if trees.gap is None else trees.gap[keep],
                    x=trees.x[keep], y=trees.y[keep], height=trees.height[keep],
                    top_smoothed=trees.top_smoothed[keep], crown_area=trees.crown_area[keep],
                    crown_diameter=trees.crown_diameter[keep], crowns=trees.crowns[keep],

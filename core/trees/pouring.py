@@ -200,8 +200,6 @@ def parse_smoothing_choices(spec) -> Tuple[float, ...]:
     return tuple(sorted(out))
 
 
-
-
 def format_smoothing_choices(choices) -> str:
     """The comma list of :func:`parse_smoothing_choices`, e.g. ``"0.09, 0.1, 0.11, 0.12"``."""
     return ", ".join(f"{k:g}" for k in choices)
@@ -545,6 +543,12 @@ class CrownScale:
     def valid(self) -> bool:
         return bool(math.isfinite(self.spacing) and self.spacing > 0)
 
+    @property
+    def estimated(self) -> bool:
+        """Whether the spacing was estimated from enough maxima (12 or more), not assumed
+        (``default_spacing``): the smoothing choice and the gap tops need that."""
+        return self.valid and self.n_maxima >= _SCALE_MIN_MAXIMA
+
     def spacing_at(self, h) -> np.ndarray:
         """Crown spacing (m) at heights ``h`` (array of any shape)."""
         h = np.asarray(h, dtype=np.float64)
@@ -590,10 +594,11 @@ class TreeDetection:
     n_orphans : int
         Trees whose top is a blob marker without a smoothed maximum near it
         (``orphan_distance``).
-    n_gaps : int
-        Trees added in gaps of the canopy (``gap_distance``).
     gap : ndarray (n,), bool, or None
-        Which trees were added in gaps (None for a detection made before them).
+        Which trees were added in gaps of the canopy (``gap_distance``); None
+        for a detection made without this field.
+    n_gaps : int
+        How many (property).
     smoothing_window_used : float
         The Gaussian window (m, ``sigma = smoothing_window_used / 6``) that
         was used: ``SMOOTHING_USED`` of the algorithms.
@@ -620,11 +625,15 @@ class TreeDetection:
     smoothing_window_used: float = 0.0
     crown_scale: Optional[CrownScale] = None
     n_orphans: int = 0
-    n_gaps: int = 0
     gap: Optional[np.ndarray] = None
 
     def __len__(self) -> int:
         return len(self.tree_id)
+
+    @property
+    def n_gaps(self) -> int:
+        """Trees added in gaps of the canopy (``gap.sum()``)."""
+        return 0 if self.gap is None else int(np.count_nonzero(self.gap))
 
     def in_crs(self, units: Units) -> "TreeDetection":
         """Trees detected in metres, placed in the coordinates of a CRS.
@@ -1899,19 +1908,22 @@ def detect_trees(chm: np.ndarray, grid: GridSpec, params: PouringParams = Pourin
         scale = _fallback_scale(params, estimate_crown_scale(
             chm, grid, params.min_height, params.scale_kappa, mon.sub(0.0, 0.08),
             blob_scale=params.marker_scale))
+    markers = None      # they do not depend on the smoothing: found once for every candidate
+    if params.marker_scale > 0 and scale is not None and scale.valid:
+        markers = blob_markers(chm, grid, params.marker_scale * scale.spacing, params.min_height)
+    mon.check()
     tops = None
-    if (params.smoothing_window == 0 and params.smoothing_choices and scale is not None
-            and scale.valid and scale.n_maxima >= _SCALE_MIN_MAXIMA):   # not on an assumed spacing
+    estimated = scale is not None and scale.estimated      # the choice and the gaps: not on an assumed spacing
+    if params.smoothing_window == 0 and params.smoothing_choices and estimated:
         if math.isfinite(scale.smoothing_scale):
             params = replace(params, smoothing_scale=float(scale.smoothing_scale))
         else:
-            tops = _choose_smoothing(chm, grid, params, scale, dtm, mon.sub(0.08, 0.6))
+            tops = _choose_smoothing(chm, grid, params, scale, dtm, markers, mon.sub(0.08, 0.6))
             params = replace(params, smoothing_scale=tops.smoothing_scale)
             scale = replace(scale, smoothing_scale=tops.smoothing_scale)
     if tops is None:
-        tops = _find_tops(chm, grid, params, scale, dtm, mon.sub(0.08, 0.6))
-    if (params.gap_distance > 0 and scale is not None and scale.valid
-            and scale.n_maxima >= _SCALE_MIN_MAXIMA):                  # not on an assumed spacing
+        tops = _find_tops(chm, grid, params, scale, dtm, markers, mon.sub(0.08, 0.6))
+    if params.gap_distance > 0 and estimated:
         tops = _gap_tops(tops, chm, grid, scale.spacing, params.gap_distance, params.min_height)
     mon.check()
     det = _crowns(tops, chm, grid, params, scale, mon.sub(0.6, 1.0))
@@ -1953,8 +1965,9 @@ def _ordered(seg, top_rc, *per_top):
     return (lut[seg], top_rc[order]) + tuple(a[order] for a in per_top)
 
 
-def _find_tops(chm, grid, params, scale, dtm, mon) -> _Tops:
-    """The tops and their positions at one smoothing (the first part of :func:`detect_trees`)."""
+def _find_tops(chm, grid, params, scale, dtm, markers, mon) -> _Tops:
+    """The tops and their positions at one smoothing (the first part of :func:`detect_trees`);
+    ``markers`` are the blob markers (:func:`blob_markers`) or None."""
     cell = float(grid.cell)
     size, top_radius, rmax = resolve_params(params, scale, cell)
     smoothed = smooth_chm(chm, size)
@@ -1967,9 +1980,6 @@ def _find_tops(chm, grid, params, scale, dtm, mon) -> _Tops:
             return beta * (scale.spacing_at(h) / cell) ** 2
 
         shape = (max_area, params.max_elongation, params.shape_merge_prominence)
-    markers = None
-    if params.marker_scale > 0 and scale is not None and scale.valid:
-        markers = blob_markers(chm, grid, params.marker_scale * scale.spacing, params.min_height)
     seg, top_rc, top_value, n_merged = pour(smoothed, params.min_height, params.min_prominence,
                                             params.merge_distance / cell, params.merge_prominence,
                                             top_radius, mon.sub(0.04, 0.85), shape_merge=shape,
@@ -2070,7 +2080,7 @@ def _crowns(tops: _Tops, chm, grid, params, scale, mon) -> TreeDetection:
         radii=radii_m, corrected=changed, segments=seg, smoothed=smoothed, grid=grid,
         n_merged=int(tops.n_merged), n_markers=int(tops.n_markers),
         smoothing_window_used=float(tops.size * cell), crown_scale=scale,
-        n_orphans=int(orphan.sum() - tops.gap.sum()), n_gaps=int(tops.gap.sum()), gap=tops.gap)
+        n_orphans=int(orphan.sum() - tops.gap.sum()), gap=tops.gap)
 
 
 #: an orphan's height: the highest CHM cell of its share of the segment within this many crown
@@ -2244,7 +2254,7 @@ def _coverage(xy, g, chm, spacing, min_height):
     return gaps + _CLOSE_WEIGHT * close
 
 
-def _choose_smoothing(chm, grid, params, scale, dtm, mon) -> _Tops:
+def _choose_smoothing(chm, grid, params, scale, dtm, markers, mon) -> _Tops:
     """The tops at ``smoothing_scale`` and at each of ``smoothing_choices``: those kept
     (``smoothing_scale``'s unless another covers the canopy clearly better).  Only the tops
     are found for each scale; :func:`detect_trees` draws the crowns of the kept ones."""
@@ -2252,7 +2262,7 @@ def _choose_smoothing(chm, grid, params, scale, dtm, mon) -> _Tops:
     ks = [base_k] + sorted({float(k) for k in params.smoothing_choices} - {base_k})
     base = best = None
     for i, k in enumerate(ks):
-        tops = _find_tops(chm, grid, replace(params, smoothing_scale=k), scale, dtm,
+        tops = _find_tops(chm, grid, replace(params, smoothing_scale=k), scale, dtm, markers,
                           mon.sub(i / len(ks), (i + 1) / len(ks)))
         score = _coverage(tops.xy(grid), grid, chm, scale.spacing, params.min_height)
         if base is None:
@@ -2311,7 +2321,7 @@ def _orphan_tops(seg, s, top_rc, top_value, markers, max_dist, min_drop):
 #: gap tops (``PouringParams.gap_distance``), in crown spacings: the light smoothing of the
 #: CHM on which a gap's top is found, the window it must top, how far inside the raster it
 #: must lie, the radius of its top region and how close two gap tops may be; and the depth
-#: (m) of its top region.  Chosen on the 1075 family scenes of seeds 1-9 and 104-118
+#: (m) of its top region.  Chosen on the 1075 family scenes of seeds 1-9, 104-118 and 300-315
 #: (session 20); see docs/accuracy.md.
 _GAP_SIGMA = 0.03
 _GAP_WINDOW = 0.2
@@ -2336,8 +2346,9 @@ def _gap_tops(tops: _Tops, chm, grid, spacing, factor, min_height) -> _Tops:
     ``_GAP_SEPARATION`` spacings of a higher one is dropped.  The tree's
     position is the centroid of the cells within ``_GAP_TOP_RADIUS``
     spacings (a disc) of its top, no higher than it and at most
-    ``_GAP_TOP_DEPTH`` m below it, that connect to it.  The segment holding the top is shared with its tree by
-    distance; a gap outside every segment becomes the new tree's segment.
+    ``_GAP_TOP_DEPTH`` m below it, that connect to it.  The segment holding
+    the top is shared with its tree by distance; a gap outside every
+    segment becomes the new tree's segment.
     """
     from scipy import ndimage
 
