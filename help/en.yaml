@@ -464,8 +464,8 @@ palminventory: >-
   much wider than their spacing want less smoothing than mixed stands, and no one scale suits every
   plantation: on 240 fresh validation scenes the choice raised 10 and lowered none. The log reports
   the scale chosen. Empty: SMOOTHING_SCALE alone. Each scale finds its palms' tops once more (the
-  crowns are drawn only for the scale kept): 2.1-2.6 times the detection's time, 4-12 % of the
-  inventory's on an unclassified cloud (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
+  crowns are drawn only for the scale kept): 2.0-2.5 times the detection's time, about a tenth of the
+  inventory's (9-16 %) on an unclassified cloud (docs/benchmarks.md).</dd><dt>Top window as a fraction of the crown spacing
   (TOP_WINDOW; advanced, default 0.25)</dt><dd>A top must be the highest smoothed cell within TOP_WINDOW
   times <i>s(h)</i> at its height. 0: use the fixed radius.</dd><dt>Shape merging (SHAPE_MERGE,
   MAX_ELONGATION, SHAPE_MERGE_PROMINENCE; advanced, default 1.4, 1.5 and 2 m)</dt><dd>A top less than
