@@ -353,3 +353,46 @@ def test_bounds_are_numpys(monkeypatch):
         for got in (a, b):
             np.testing.assert_array_equal(got[0], want[0])
             np.testing.assert_array_equal(got[1], want[1])
+
+
+def _voxel_clouds():
+    """Clouds that stress the voxel filter's order of sums and its ties."""
+    rng = np.random.default_rng(12)
+    n = 60_000
+    clumps = np.repeat(rng.uniform(0, 2, (150, 3)), 400, axis=0) + rng.normal(0, 0.01, (n, 3))
+    clumps[::7] = clumps[1::7][: len(clumps[::7])]                   # exact duplicates: ties
+    return [
+        ("uniform", rng.uniform(0, 20, (n, 3)), 0.1, None),
+        ("UTM, mm", np.round(rng.uniform(0, 40, (n, 3)), 3), 0.1, np.array([500000.0, 4.5e6, 30.0])),
+        ("clumps of 400 (pairwise sums)", clumps, 0.1, None),
+        ("on the boundaries", np.round(rng.uniform(0, 10, (n, 3)), 1), 0.1, None),
+        ("quantised, symmetric ties", np.round(rng.uniform(0, 8, (n, 3)) / 0.025) * 0.025, 0.1,
+         np.array([1000.3, 2000.7, 0.0])),
+        ("one voxel of all points", rng.uniform(0, 1, (n, 3)), 5.0, None),
+    ]
+
+
+@pytest.mark.parametrize("case", range(6))
+def test_voxel_filter_is_the_numpy_one(monkeypatch, case):
+    """The kept points and the voxel indices are the numpy code's, ties and all."""
+    from grove.core.classify import voxel_filter, voxel_indices
+
+    name, xyz, size, origin = _voxel_clouds()[case]
+    a, b = _both(monkeypatch, lambda: (voxel_filter(xyz, size, origin=origin),
+                                       voxel_indices(xyz, size, origin)))
+    assert np.array_equal(a[0], b[0]), name
+    assert np.array_equal(a[1], b[1]), name
+    assert 0 < len(b[0]) < len(xyz) and np.all(np.diff(b[0]) > 0)
+
+
+def test_voxel_filter_refuses_non_finite_on_both_paths(monkeypatch):
+    from grove.core.classify import voxel_filter
+    from grove.core.errors import InputError
+
+    xyz = np.random.default_rng(2).uniform(0, 5, (5000, 3))
+    xyz[4321, 1] = np.nan
+    for no_jit in ("1", ""):
+        monkeypatch.setattr(_jit, "MIN_WORK", 0)
+        monkeypatch.setenv("GROVE_NO_JIT", no_jit)
+        with pytest.raises(InputError, match="not finite"):
+            voxel_filter(xyz, 0.1)
