@@ -130,7 +130,7 @@ class CanopyHeightAlgorithm(GroveAlgorithm):
                                     (x0 + x1) / 2, (y0 + y1) / 2, context, feedback)
         mon = self.monitor(feedback)
         self.step(feedback, self.tr("Reading {0}").format(inp))
-        cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15))
+        cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.15), coordinates_only=True)
         crs = cloud.crs
         units = self.units_of(crs, feedback)
         terrain = None if terrain_layer is None else terrain_layer.source()

@@ -117,7 +117,7 @@ class PalmInventoryAlgorithm(GroveAlgorithm):
 
         mon = self.monitor(feedback)
         self.step(feedback, self.tr("Reading the point cloud"))
-        cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.08))
+        cloud = core.read_cloud(inp, progress=mon.sub(0.0, 0.08), coordinates_only=True)
         crs = cloud.crs
         self.units_of(crs, feedback)
         result = trees.palm_inventory_cloud(cloud, params, model=model, progress=mon.sub(0.08, 0.96),

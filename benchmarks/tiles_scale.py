@@ -45,7 +45,7 @@ path, workflow = {path!r}, {workflow!r}
 def run():
     t = time.perf_counter()
     if workflow == "palm":
-        cloud = core.read_cloud(path)
+        cloud = core.read_cloud(path, coordinates_only=True)     # as grove:palminventory reads
         n = cloud.n
         trees.palm_inventory_cloud(cloud, trees.PalmInventoryParams())
     elif workflow == "ground":

@@ -396,3 +396,51 @@ def test_voxel_filter_refuses_non_finite_on_both_paths(monkeypatch):
         monkeypatch.setenv("GROVE_NO_JIT", no_jit)
         with pytest.raises(InputError, match="not finite"):
             voxel_filter(xyz, 0.1)
+
+
+def test_canopy_rasters_are_the_numpy_ones(monkeypatch):
+    """The cells of the points and the highest point per cell (quantised as the numpy code
+    does), on a grid the points overhang (clipped cells) and with equal heights."""
+    from grove.core.io.raster import GridSpec
+    from grove.core.trees import chm as _chm
+
+    rng = np.random.default_rng(8)
+    n = 200_000
+    x = rng.uniform(499_990.0, 500_060.0, n)
+    y = rng.uniform(4_499_990.0, 4_500_060.0, n)
+    z = np.round(rng.gamma(2.0, 4.0, n) + 120.0, 2)          # cm steps: many equal heights
+    x[:50] = 500_000.0 + 0.25 * np.arange(50)                  # on cell edges
+    grid = GridSpec(500_000.0, 4_500_050.0, 0.25, 200, 200)
+    a, b = _both(monkeypatch, lambda: (_chm._cell_index(x, y, grid), _chm.rasterize_max(x, y, z, grid)))
+    assert np.array_equal(a[0], b[0])
+    assert np.array_equal(a[1], b[1], equal_nan=True)
+    assert b[1].dtype == np.float32
+    tall = np.full(grid.width * grid.height, np.nan)
+    np.fmax.at(tall, b[0], z)
+    empty = np.isnan(tall)
+    assert 0 < empty.sum() < 0.15 * empty.size
+    assert np.array_equal(np.isnan(b[1].ravel()), empty)
+    assert np.allclose(b[1].ravel()[~empty], tall[~empty], atol=1e-3)   # the highest, to 1 mm
+
+
+@pytest.mark.parametrize("fields", ["all", "coordinates"])
+def test_box_reads_are_the_numpy_ones(monkeypatch, tmp_path, fields):
+    """A tile's box read from three files (one with other scales, converted): the same
+    records, byte for byte, in the same order, and the same header bounds."""
+    from grove.core.tiles import read_box, read_catalog
+    from lasfactory import make_las, terrain_cloud
+
+    for k, scale in enumerate((0.001, 0.001, 0.01)):
+        xyz, _g = terrain_cloud(n=150_001, seed=k, x0=500_000.0 + 50 * k)
+        make_las(xyz, point_format=7, scale=scale, seed=k).write(str(tmp_path / f"f{k}.laz"))
+    cat = read_catalog(str(tmp_path))
+    box = (500_030.0, 5_400_005.0, 500_120.0, 5_400_047.5)
+    a, b = _both(monkeypatch, lambda: read_box(cat.files, box, fields, index_dir=str(tmp_path / "i")))
+    raw = [c._las.points.array for c in (a, b)]
+    assert raw[0].dtype == raw[1].dtype and 0 < len(raw[0]) < sum(f.point_count for f in cat.files)
+    assert raw[0].tobytes() == raw[1].tobytes()
+    assert np.array_equal(a._las.header.mins, b._las.header.mins)
+    assert np.array_equal(a._las.header.maxs, b._las.header.maxs)
+    x = np.asarray(b._las.x)
+    assert b._las.header.mins[0] == x.min() and b._las.header.maxs[0] == x.max()
+    assert x.min() >= box[0] and x.max() <= box[2]

@@ -174,6 +174,26 @@ def test_partial_cloud_reads_the_rest_when_asked(tmp_path):
     assert (sub.classification == 2).all()
 
 
+@pytest.mark.parametrize("fmt", [7, 3])
+def test_coordinates_only_decodes_the_coordinate_layers(tmp_path, fmt):
+    """A read-only cloud (palm inventory, canopy height): the same coordinates, classes and
+    flags as a full read; the other layers only on demand; formats 0-5 are read whole."""
+    import laspy
+
+    inp = _cloud_file(tmp_path, fmt=fmt, n=20_000)
+    src = laspy.read(inp)
+    src.withheld = np.arange(len(src.points)) % 5 == 0
+    src.write(inp)
+    cloud = _lasio.read_cloud(inp, coordinates_only=True)
+    assert cloud.partial == (fmt == 7)
+    np.testing.assert_array_equal(cloud.xyz(local=False), np.column_stack([src.x, src.y, src.z]))
+    np.testing.assert_array_equal(cloud.classification, src.classification)
+    np.testing.assert_array_equal(cloud.withheld, np.asarray(src.withheld, dtype=bool))
+    assert np.asarray(src.intensity).any()
+    np.testing.assert_array_equal(cloud.get_dimension("intensity"), src.intensity)
+    assert not cloud.partial
+
+
 def test_cancel_leaves_no_output(tmp_path, monkeypatch):
     inp = _cloud_file(tmp_path, n=200_001)
     monkeypatch.setattr(_lazpatch, "_CHUNKS_PER_BATCH", 1)

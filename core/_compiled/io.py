@@ -37,6 +37,39 @@ def scale_coordinates(X, Y, Z, sx, sy, sz, ax, ay, az, out):
 
 
 
+@nb.njit(cache=True, nogil=True)
+def records_in_box(raw, X, Y, sx, sy, ox, oy, x0, y0, x1, y1, out, j):
+    """Copy the records whose coordinates lie in a closed box to ``out[j:]``; the new ``j``.
+
+    ``raw`` (N, W) uint8 are the records, ``X, Y`` their integer coordinates
+    (views); a record is in the box when ``X * sx + ox`` and ``Y * sy + oy``
+    (laspy's scaled x and y) are within ``[x0, x1]`` and ``[y0, y1]``.  The kept
+    records fill the rows of ``out`` from ``j`` on, in their order.
+    """
+    w = raw.shape[1]
+    n = raw.shape[0]
+    src = raw.reshape(n * w)
+    dst = out.reshape(out.shape[0] * w)
+    i = 0
+    while i < n:
+        x = X[i] * sx + ox
+        y = Y[i] * sy + oy
+        if x >= x0 and x <= x1 and y >= y0 and y <= y1:
+            k = i + 1                       # a run of records in the box: copied at once
+            while k < n:
+                x = X[k] * sx + ox
+                y = Y[k] * sy + oy
+                if not (x >= x0 and x <= x1 and y >= y0 and y <= y1):
+                    break
+                k += 1
+            dst[j * w:(j + k - i) * w] = src[i * w:k * w]
+            j += k - i
+            i = k + 1                       # record k is outside (or the end)
+        else:
+            i += 1
+    return j
+
+
 @nb.njit(cache=True, nogil=True, parallel=True)
 def map_chunk(X, Y, Z, craw, cmask, fraw, wmask, sx, sy, sz, ax, ay, az, xyz, cls, wh):
     """One pass over a chunk of LAS records: coordinates, class and withheld flag.

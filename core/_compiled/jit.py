@@ -3,7 +3,7 @@
 Grove runs everywhere on numpy alone.  When `numba <https://numba.pydata.org>`_
 can be imported, the cloth simulation filter's hot loops (rasterisation,
 simulation, classification) run as compiled kernels instead
-(:mod:`grove.core._compiled.csf`, ``.grid``, ``.io``, ``.smrf``, ``.voxel``), several times faster and with the same
+(:mod:`grove.core._compiled.csf`, ``.grid``, ``.io``, ``.raster``, ``.smrf``, ``.voxel``), several times faster and with the same
 results to the last bit.  Set the environment variable ``GROVE_NO_JIT=1``
 to use the numpy code even when numba is there.
 
@@ -50,10 +50,10 @@ def kernels(work=None):
         # thread-safe layer (tbb or OpenMP) and use numpy where there is none
         if numba.config.THREADING_LAYER == "default":
             numba.config.THREADING_LAYER = "threadsafe"
-        from . import csf, grid, io, smrf, voxel
+        from . import csf, grid, io, raster, smrf, voxel
 
         io.check_threads()
-        mod = Kernels(numba, csf, grid, io, smrf, voxel)
+        mod = Kernels(numba, csf, grid, io, raster, smrf, voxel)
     except Exception as exc:  # ImportError, a numba/llvmlite that fails to load, no layer
         _STATE["why"] = f"{type(exc).__name__}: {exc}"
         return None

@@ -457,7 +457,7 @@ _DECODED = frozenset((
 
 
 def read_cloud(path: str, progress=None, is_cancelled=None, *,
-               output: Optional[str] = None) -> PointCloud:
+               output: Optional[str] = None, coordinates_only: bool = False) -> PointCloud:
     """Read a whole LAS/LAZ file (LAS 1.0–1.4, point formats 0–10).
 
     Parameters
@@ -476,6 +476,12 @@ def read_cloud(path: str, progress=None, is_cancelled=None, *,
         re-encodes only the changed layers, copying the others from the
         input byte for byte (:mod:`grove.core.io.laz.patch`).  The output is
         the same file either way; this is several times faster.
+    coordinates_only : bool, optional
+        For a cloud that is read and not written (canopy height, palm
+        inventory): on the same layered LAZ files only the coordinates,
+        returns, classification and flags are decoded (about 40 % less
+        time on a generated plantation).  Any other field, or
+        :attr:`PointCloud.las`, still works: the rest is then decoded.
 
     Returns
     -------
@@ -494,7 +500,7 @@ def read_cloud(path: str, progress=None, is_cancelled=None, *,
     kwargs = {}
     if path.lower().endswith(".laz") or _is_compressed(path):
         kwargs["laz_backend"] = _require_laz_backend(laspy, path)
-    layered = _layered_input(path, output) if output is not None else None
+    layered = _layered_input(path, output) if output is not None or coordinates_only else None
     if layered is not None:
         sel = laspy.DecompressionSelection
         kwargs["decompression_selection"] = (
@@ -507,11 +513,12 @@ def read_cloud(path: str, progress=None, is_cancelled=None, *,
     return PointCloud(las, path, layered)
 
 
-def _layered_input(path: str, output: str):
-    """The parsed layered-LAZ source when a partial read + layer copy applies, else None."""
+def _layered_input(path: str, output: Optional[str]):
+    """The parsed layered-LAZ source when a partial read (and, with ``output``, a layer
+    copy) applies, else None."""
     from .laz import patch as _lazpatch
 
-    if not str(output).lower().endswith(".laz"):
+    if output is not None and not str(output).lower().endswith(".laz"):
         return None
     laspy = _laspy()
     if getattr(laspy, "DecompressionSelection", None) is None:  # pragma: no cover - laspy < 2.4

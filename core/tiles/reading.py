@@ -25,6 +25,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from .._compiled.jit import kernels
 from ..errors import InputError
 from ..io.las import PointCloud, check_input_path, header_of
 from .catalog import CatalogFile
@@ -33,6 +34,9 @@ __all__ = ["BLOCK", "block_index", "ensure_block_index", "read_box"]
 
 #: points per block of the block index (the LAZ chunk size laspy and LAStools write)
 BLOCK = 50_000
+#: points decoded at a time: 8 blocks, ~15 MB of records, under glibc's largest mmap threshold
+#: (32 MiB), so that the chunks reuse freed memory instead of faulting in fresh pages
+CHUNK = 8 * BLOCK
 #: the decoded fields of a "coordinates only" read (x, y, z, returns, classes, flags)
 COORDINATES = "coordinates"
 ALL = "all"
@@ -145,10 +149,24 @@ def _runs(hit: np.ndarray):
     return list(zip(starts.tolist(), (ends - starts + 1).tolist()))
 
 
-def _records(laspy, f: CatalogFile, box, fields: str, index_dir: Optional[str]):
-    """The point records of ``f`` inside ``box`` (xmin, ymin, xmax, ymax), chunk by chunk."""
+def _plan(f: CatalogFile, box, index_dir: Optional[str]):
+    """The runs ``(first point, count)`` of ``f`` that :func:`_records` decodes for ``box``
+    (None for a COPC file, which is queried by its octree)."""
+    if f.copc:
+        return None
     x0, y0, x1, y1 = box
-    inside_all = (f.mins[0] >= x0 and f.maxs[0] <= x1 and f.mins[1] >= y0 and f.maxs[1] <= y1)
+    if f.mins[0] >= x0 and f.maxs[0] <= x1 and f.mins[1] >= y0 and f.maxs[1] <= y1:
+        return [(0, int(f.point_count))]
+    index = ensure_block_index(f, index_dir)
+    hit = ~((index[:, 2] < x0) | (index[:, 0] > x1) | (index[:, 3] < y0) | (index[:, 1] > y1))
+    return [(first * BLOCK, min(count * BLOCK, f.point_count - first * BLOCK))
+            for first, count in _runs(hit)]
+
+
+def _records(laspy, f: CatalogFile, box, fields: str, plan):
+    """The point records of ``f`` inside ``box`` (xmin, ymin, xmax, ymax), chunk by chunk
+    (at most :data:`CHUNK` points, reading the runs of ``plan``)."""
+    x0, y0, x1, y1 = box
     if f.copc:
         from laspy.copc import Bounds
 
@@ -159,16 +177,11 @@ def _records(laspy, f: CatalogFile, box, fields: str, index_dir: Optional[str]):
         yield rec
         return
     with _open(laspy, f.path, fields) as reader:
-        if inside_all:
-            yield from reader.chunk_iterator(BLOCK * 20)
-            return
-        index = ensure_block_index(f, index_dir)
-        hit = ~((index[:, 2] < x0) | (index[:, 0] > x1) | (index[:, 3] < y0) | (index[:, 1] > y1))
-        for first, count in _runs(hit):
-            reader.seek(first * BLOCK)
-            left = min(count * BLOCK, f.point_count - first * BLOCK)
+        for first, left in plan:
+            if first:
+                reader.seek(first)
             while left > 0:
-                n = min(left, BLOCK * 20)
+                n = min(left, CHUNK)
                 rec = reader.read_points(n)
                 if len(rec) == 0:
                     break
@@ -227,16 +240,46 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
     header = None
     dtype = None
     parts = []
+    plans = {}
+    for f in files:
+        try:
+            plans[f.path] = _plan(f, (x0, y0, x1, y1), index_dir)
+        except InputError:
+            raise
+        except Exception as exc:
+            raise _damaged(f.path, exc) from exc
+    kern = kernels(sum(f.point_count for f in files))
+    buf, used = None, 0
+    if kern is not None and files and all(p is not None for p in plans.values()):
+        # compiled: the records in the box are copied once, as bytes, into one buffer as
+        # large as the runs decoded (its untouched pages cost nothing); numpy copies packed
+        # records field by field and would copy them again to concatenate
+        width = header_of(files[0].path).point_format.dtype().itemsize
+        buf = np.empty((sum(c for p in plans.values() for _s, c in p), width), dtype=np.uint8)
     for f in files:
         if header is None:
             header = copy.deepcopy(header_of(f.path))
             dtype = header.point_format.dtype()
         same = None
         try:
-            for rec in _records(laspy, f, (x0, y0, x1, y1), fields, index_dir):
+            for rec in _records(laspy, f, (x0, y0, x1, y1), fields, plans[f.path]):
                 if is_cancelled is not None and is_cancelled():
                     raise CancelledError.of("cancelled")
                 if len(rec) == 0:
+                    continue
+                if same is None:
+                    same = (rec.array.dtype == dtype
+                            and np.allclose(rec.scales, header.scales, rtol=0, atol=0)
+                            and np.allclose(rec.offsets, header.offsets, rtol=0, atol=0))
+                a = rec.array
+                if buf is not None and same and a.flags.c_contiguous:
+                    raw = a.view(np.uint8).reshape(len(a), a.dtype.itemsize)
+                    s, o = rec.scales, rec.offsets
+                    start = used
+                    used = kern.records_in_box(raw, a["X"], a["Y"], float(s[0]), float(s[1]),
+                                               float(o[0]), float(o[1]), x0, y0, x1, y1, buf, used)
+                    if used > start:
+                        parts.append(buf[start:used])
                     continue
                 x = np.asarray(rec.x)
                 y = np.asarray(rec.y)
@@ -244,10 +287,6 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
                 del x, y
                 if not keep.any():
                     continue
-                if same is None:
-                    same = (rec.array.dtype == dtype
-                            and np.allclose(rec.scales, header.scales, rtol=0, atol=0)
-                            and np.allclose(rec.offsets, header.offsets, rtol=0, atol=0))
                 sub = rec[keep] if not keep.all() else rec
                 parts.append(np.array(sub.array, copy=True) if same else _converted(laspy, sub, header))
         except (InputError, CancelledError):
@@ -256,17 +295,31 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
             raise _damaged(f.path, exc) from exc
     if not parts:
         return None
-    array = parts[0] if len(parts) == 1 else np.concatenate(parts)
+    width = dtype.itemsize
+    if buf is not None and all(p.dtype == np.uint8 for p in parts):
+        flat = buf[:used]                         # the parts are consecutive rows of buf
+    else:
+        rows = [p if p.dtype == np.uint8 else p.view(np.uint8).reshape(len(p), width)
+                for p in parts]
+        # concatenated as bytes: numpy's copy of packed records goes field by field
+        flat = rows[0] if len(rows) == 1 else np.concatenate(rows)
+        del rows
     del parts
+    array = flat.reshape(-1).view(dtype)
     points = laspy.PackedPointRecord(array, header.point_format)
     header.point_count = len(points)
     las = laspy.LasData(header=header, points=points)
-    xs = np.asarray(las.x)
-    ys = np.asarray(las.y)
-    zs = np.asarray(las.z)
-    las.header.mins = np.array([xs.min(), ys.min(), zs.min()])
-    las.header.maxs = np.array([xs.max(), ys.max(), zs.max()])
-    del xs, ys, zs
+    # the bounds from the integer coordinates: scaling is monotonic, so the scaled minimum
+    # and maximum are the scaled integer ones (laspy's las.x.min() to the last bit)
+    lo, hi = [], []
+    for d, name in enumerate("XYZ"):
+        ints = array[name]
+        ends = (ints.min() * header.scales[d] + header.offsets[d],
+                ints.max() * header.scales[d] + header.offsets[d])
+        lo.append(min(ends))
+        hi.append(max(ends))
+    las.header.mins = np.array(lo)
+    las.header.maxs = np.array(hi)
     cloud = PointCloud(las, files[0].path if files else None)
     if origin is not None:
         cloud.origin = np.array([float(origin[0]), float(origin[1]), cloud.origin[2]])

@@ -49,6 +49,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
+from .._compiled.jit import kernels
 from ..errors import CancelledError, InputError
 from ..io.crs import Units
 from ..io.las import PointCloud
@@ -182,6 +183,13 @@ class CanopyHeightModel:
 
 
 def _cell_index(x, y, grid: GridSpec):
+    kern = kernels(len(x))
+    if kern is not None:
+        out = np.empty(len(x), dtype=np.int64)
+        kern.clipped_cells(np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64),
+                           float(grid.xmin), float(grid.ymax), float(grid.cell), int(grid.width),
+                           int(grid.height), out)
+        return out
     col = np.floor((x - grid.xmin) / grid.cell).astype(np.int64)
     row = np.floor((grid.ymax - y) / grid.cell).astype(np.int64)
     np.clip(col, 0, grid.width - 1, out=col)
@@ -212,6 +220,10 @@ def rasterize_max(x: np.ndarray, y: np.ndarray, z: np.ndarray, grid: GridSpec) -
         span = float(z.max()) - z0
         bits = 24
         quantum = max(1e-3, span / (2 ** bits - 2)) if span > 0 else 1e-3
+        kern = kernels(len(z))
+        if kern is not None:                    # the same values without the sort
+            kern.highest_per_cell(idx, z, z0, quantum, out)
+            return out.reshape(grid.shape)
         zq = np.rint((z - z0) / quantum).astype(np.int64)
         key = (idx << bits) | zq
         key.sort()
