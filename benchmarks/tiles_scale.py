@@ -7,8 +7,10 @@
    stays bounded); generated once and reused (``estate/complete.json``).
 2. **Single cloud**: the single-cloud verb (``palm_inventory_cloud`` /
    ``classify_cloud`` / ``orchard_map_file``) on the core of the estate's
-   fullest tile, in a subprocess (second run timed, after a warm-up that compiles
-   the kernels; peak RSS from ``wait4``).
+   fullest tile, in a subprocess (three runs timed after a warm-up that compiles
+   the kernels; peak RSS from ``wait4``), before and after the tiled run: the
+   reference is the median of the six, and their range is reported (on a
+   shared machine one run of a few seconds varied 1.8× between runs).
 3. **Tiled**: the tiled workflow over the whole estate on a LocalCluster of
    ``--workers`` workers (one thread each), default tile size and buffer:
    wall time, points per second per worker, the peak RSS of every worker,
@@ -57,8 +59,9 @@ def run():
         n = int(res.counted.size)
     return n, time.perf_counter() - t
 run()                      # warm-up: compiles the kernels
-n, seconds = run()
-print(json.dumps({{"points": n, "seconds": seconds,
+runs = [run() for _ in range(3)]
+n, seconds = runs[0][0], sorted(r[1] for r in runs)[1]
+print(json.dumps({{"points": n, "seconds": seconds, "all": [r[1] for r in runs],
                   "maxrss": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}}))
 """
 
@@ -222,6 +225,12 @@ def main():
     shutil.rmtree(out, ignore_errors=True)
     print(f"Tiled: {args.workflow} on {args.workers} workers")
     run = tiled(estate, out, args.workflow, args.workers, args.tile_size, args.buffer)
+    if single:
+        after = single_cloud(middle, args.workflow, args.workers)
+        times = sorted(single["all"] + after["all"])
+        single = dict(single, seconds=0.5 * (times[2] + times[3]), all=times,
+                      maxrss=max(single["maxrss"], after["maxrss"]))
+        print(f"  single cloud after the tiled run: {', '.join(f'{t:.1f}' for t in after['all'])} s")
     tp_worker = run["points"] / run["wall"] / args.workers
     tp_jobs = run["points"] / run["job_seconds"]
     load = os.getloadavg()
@@ -251,8 +260,9 @@ def main():
     print(f"| wall time ({args.workers} workers) | {run['wall']:.0f} s |")
     print(f"| throughput per worker | {tp_worker:,.0f} points/s (in the jobs {tp_jobs:,.0f}) |")
     if single:
-        print(f"| single cloud ({single['points']:,} points) | {report['single_throughput']:,.0f} points/s, "
-              f"peak {single['maxrss'] / gib:.2f} GiB |")
+        fast, slow = (single["points"] / t for t in (single["all"][0], single["all"][-1]))
+        print(f"| single cloud ({single['points']:,} points) | {report['single_throughput']:,.0f} points/s "
+              f"(median of 6, range {slow:,.0f}-{fast:,.0f}), peak {single['maxrss'] / gib:.2f} GiB |")
         print(f"| per worker / single | {report['ratio']:.0%} |")
         print(f"| in the jobs, per point read / single | {report['ratio_read']:.0%} |")
     print(f"| points read per point kept (buffer) | {report['read_per_point']:.2f} |")

@@ -45,9 +45,10 @@ DEFAULT_BUFFER = 30.0
 #: the memory one tile may need when TILE_SIZE is automatic (bytes)
 TILE_BUDGET = 2 * 1024 ** 3
 #: bytes of working memory per point of a buffered tile, and per raster cell / cloth particle
-#: (palm: 200 since the terrain check; a 10.4M-point tile of an unclassified estate peaked at
-#: 2.28 GiB per worker, benchmarks/tiles_scale.py, where 180 estimated 2.07)
-_PER_POINT = {"ground": 160, "orchard": 150, "palm": 200}
+#: (palm: 170 since the compiled voxel filter and box reads; a 9.5M-point tile of an
+#: unclassified estate peaked at 1.77 GiB per worker, benchmarks/tiles_scale.py, where 200
+#: estimated 2.09 and 170 estimates 1.83)
+_PER_POINT = {"ground": 160, "orchard": 150, "palm": 170}
 _PER_CELL = {"ground": 0, "orchard": 28, "palm": 90}
 _PER_PARTICLE = 448
 _FIXED = 256 * 1024 ** 2
