@@ -149,7 +149,7 @@ def one_tile(estate, folder, workflow, tile_size, buffer):
     size = tile_size or auto_tile_size(workflow, cat.density, buffer, cells, quantum)
     tiles = make_tiles(cat, Tiling(size, buffer, quantum))
     mid = max(tiles, key=lambda t: t.expected_points)
-    path = os.path.join(folder, f"one_tile_{workflow}.laz")
+    path = os.path.join(folder, f"one_tile_{workflow}_{size:g}m_{buffer:g}m.laz")  # per tiling
     if not os.path.exists(path):
         write_cloud(read_box(mid.files, mid.core), path)
     return path

@@ -423,14 +423,17 @@ def test_canopy_rasters_are_the_numpy_ones(monkeypatch):
     assert np.allclose(b[1].ravel()[~empty], tall[~empty], atol=1e-3)   # the highest, to 1 mm
 
 
-@pytest.mark.parametrize("fields", ["all", "coordinates"])
-def test_box_reads_are_the_numpy_ones(monkeypatch, tmp_path, fields):
-    """A tile's box read from three files (one with other scales, converted): the same
-    records, byte for byte, in the same order, and the same header bounds."""
+@pytest.mark.parametrize("fields,scales", [("all", (0.001, 0.001, 0.01)),
+                                           ("coordinates", (0.001, 0.001, 0.01)),
+                                           ("coordinates", (0.001, 0.001, 0.001))])
+def test_box_reads_are_the_numpy_ones(monkeypatch, tmp_path, fields, scales):
+    """A tile's box read from three files (with one of other scales: converted; or all
+    alike: one buffer): the same records, byte for byte, in the same order, and the same
+    header bounds."""
     from grove.core.tiles import read_box, read_catalog
     from lasfactory import make_las, terrain_cloud
 
-    for k, scale in enumerate((0.001, 0.001, 0.01)):
+    for k, scale in enumerate(scales):
         xyz, _g = terrain_cloud(n=150_001, seed=k, x0=500_000.0 + 50 * k)
         make_las(xyz, point_format=7, scale=scale, seed=k).write(str(tmp_path / f"f{k}.laz"))
     cat = read_catalog(str(tmp_path))

@@ -194,6 +194,18 @@ def test_coordinates_only_decodes_the_coordinate_layers(tmp_path, fmt):
     assert not cloud.partial
 
 
+def test_a_partial_cloud_whose_file_is_gone_says_so_and_stays_partial(tmp_path):
+    from grove.core import InputError
+
+    inp = _cloud_file(tmp_path, n=5000)
+    cloud = _lasio.read_cloud(inp, coordinates_only=True)
+    os.rename(inp, inp + ".moved")
+    for _ in range(2):                       # never the undecoded layers as if they were data
+        with pytest.raises(InputError, match="in.laz"):
+            cloud.get_dimension("intensity")
+        assert cloud.partial
+
+
 def test_cancel_leaves_no_output(tmp_path, monkeypatch):
     inp = _cloud_file(tmp_path, n=200_001)
     monkeypatch.setattr(_lazpatch, "_CHUNKS_PER_BATCH", 1)

@@ -666,6 +666,18 @@ def test_cancel_while_the_fullest_palm_tile_sets_the_scale(scenes, client, palm_
     assert np.array_equal(xy[0], xy[2]) and np.array_equal(xy[1], xy[3])
 
 
+def test_the_palm_memory_estimate_follows_the_compiled_kernels(monkeypatch):
+    """170 bytes per point with numba, 200 with the numpy code (both measured)."""
+    pytest.importorskip("numba", reason="numba is not installed: only the numpy estimate exists")
+    from grove.core.tiles import estimate_tile_memory
+
+    compiled = estimate_tile_memory("palm", 1e7, 200.0, (0.25, 2.0))
+    monkeypatch.setenv("GROVE_NO_JIT", "1")
+    assert estimate_tile_memory("palm", 1e7, 200.0, (0.25, 2.0)) - compiled == pytest.approx(30 * 1e7)
+    assert estimate_tile_memory("ground", 1e7, 200.0, (0.0, 2.0)) == pytest.approx(
+        (256 * 1024 ** 2) + 160 * 1e7 + 448 * 200.0 ** 2 / 4)
+
+
 def test_a_tile_too_large_for_the_workers_is_refused_before_work(scenes, tmp_path):
     from grove.core import MemoryBudgetError, trees
     from grove.core.tiles import ClusterParams, estimate_tile_memory, palm_inventory_tiles

@@ -29,9 +29,9 @@ def highest_per_cell(idx, z, z0, quantum, out):
     """``out[c]`` = the highest ``z`` of cell ``c`` quantised as
     :func:`grove.core.trees.chm.rasterize_max` does (``z0 + rint((z - z0) / quantum)
     * quantum``, as float32); cells without points are left as they are."""
-    best = np.full(out.shape[0], -1, np.int64)
+    best = np.full(out.shape[0], -1, np.int32)        # quantised heights are < 2^24
     for i in range(idx.shape[0]):
-        q = np.int64(np.rint((z[i] - z0) / quantum))
+        q = np.int32(np.rint((z[i] - z0) / quantum))
         c = idx[i]
         if q > best[c]:
             best[c] = q

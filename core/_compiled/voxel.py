@@ -6,9 +6,10 @@ voxel; here a hash table numbers the voxels in order of first appearance and
 a counting sort lists each voxel's points in ascending index, the order the
 numpy code's stable sort gives them.  The centroid's sums repeat numpy's
 ``add.reduceat`` (the first point plus numpy's pairwise sum of the others)
-and the squared distances its ``einsum`` (which adds x² and z² first), so every
+and the squared distances its ``einsum`` (which, in numpy 1.24 on x86-64, adds x²
+and z² first; another numpy build may add in another order), so every
 comparison sees the same numbers.  Ties within the filter's tolerance would
-absorb a last-bit difference anyway; ``tests/test_voxel.py`` compares both
+absorb a last-bit difference anyway; ``tests/test_jit.py`` compares both
 paths on clouds with exact ties, clumps and points on voxel boundaries.
 """
 

@@ -263,9 +263,13 @@ class PointCloud:
     def _read_rest(self) -> None:
         """Decode the whole file and apply the changes made so far."""
         laspy = _laspy()
-        src, self._layered = self._layered, None
+        src = self._layered
         kwargs = {"laz_backend": _require_laz_backend(laspy, src.path)}
-        full = laspy.read(src.path, **kwargs)
+        try:
+            full = laspy.read(src.path, **kwargs)
+        except Exception as exc:    # moved or damaged since: the cloud stays partial
+            raise InputError.of("damaged_cloud", path=src.path, reason=exc) from exc
+        self._layered = None
         full.classification = np.asarray(self._las.classification)
         self._las = full
         pending, self._pending = self._pending, {}

@@ -34,8 +34,9 @@ __all__ = ["BLOCK", "block_index", "ensure_block_index", "read_box"]
 
 #: points per block of the block index (the LAZ chunk size laspy and LAStools write)
 BLOCK = 50_000
-#: points decoded at a time: 8 blocks, ~15 MB of records, under glibc's largest mmap threshold
-#: (32 MiB), so that the chunks reuse freed memory instead of faulting in fresh pages
+#: points decoded at a time: 8 blocks, ~15 MB of records of 38 bytes, under glibc's largest
+#: mmap threshold (32 MiB), so that the chunks reuse freed memory instead of faulting in fresh
+#: pages (records with many extra bytes go over it, and are only slower)
 CHUNK = 8 * BLOCK
 #: the decoded fields of a "coordinates only" read (x, y, z, returns, classes, flags)
 COORDINATES = "coordinates"
@@ -105,6 +106,8 @@ def block_index(path: str, block: int = BLOCK) -> np.ndarray:
                 x = np.asarray(chunk.x)
                 y = np.asarray(chunk.y)
                 rows.append((x.min(), y.min(), x.max(), y.max()))
+    except InputError:
+        raise
     except Exception as exc:
         raise _damaged(path, exc) from exc
     return np.asarray(rows, dtype=np.float64).reshape(-1, 4)
@@ -211,7 +214,7 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
         CRS units, closed.
     fields : {'all', 'coordinates'}
         ``'coordinates'`` decodes only coordinates, returns, classes and flags of
-        layered LAZ files (the other dimensions read as 0): for workflows that
+        layered LAZ files (the other dimensions are not decoded and hold no data): for workflows that
         write no cloud.
     index_dir : str, optional
         Where block indexes are kept (made when missing).
@@ -252,8 +255,9 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
     buf, used = None, 0
     if kern is not None and files and all(p is not None for p in plans.values()):
         # compiled: the records in the box are copied once, as bytes, into one buffer as
-        # large as the runs decoded (its untouched pages cost nothing); numpy copies packed
-        # records field by field and would copy them again to concatenate
+        # large as the runs decoded (its untouched pages cost nothing on Linux and macOS; a
+        # system that commits reserved memory counts it whole); numpy copies packed records
+        # field by field and would copy them again to concatenate
         width = header_of(files[0].path).point_format.dtype().itemsize
         buf = np.empty((sum(c for p in plans.values() for _s, c in p), width), dtype=np.uint8)
     for f in files:

@@ -49,6 +49,20 @@ TILE_BUDGET = 2 * 1024 ** 3
 #: unclassified estate peaked at 1.77 GiB per worker, benchmarks/tiles_scale.py, where 200
 #: estimated 2.09 and 170 estimates 1.83)
 _PER_POINT = {"ground": 160, "orchard": 150, "palm": 170}
+#: without numba the palm chain's numpy voxel filter and box reads need more (session 20's
+#: 2.28 GiB for a 10.4M-point tile)
+_PER_POINT_NUMPY = {"ground": 160, "orchard": 150, "palm": 200}
+
+
+def _per_point(kind: str) -> float:
+    """Bytes per point of ``kind``, by whether the compiled kernels can run (without
+    importing numba)."""
+    import importlib.util
+
+    from .._compiled.jit import _disabled
+
+    compiled = not _disabled() and importlib.util.find_spec("numba") is not None
+    return (_PER_POINT if compiled else _PER_POINT_NUMPY)[kind]
 _PER_CELL = {"ground": 0, "orchard": 28, "palm": 90}
 _PER_PARTICLE = 448
 _FIXED = 256 * 1024 ** 2
@@ -144,7 +158,7 @@ def estimate_tile_memory(kind: str, points: float, side: float, cells: Sequence[
     """
     area = side * side
     raster, cloth = cells
-    mem = _FIXED + _PER_POINT[kind] * points + _PER_PARTICLE * area / (cloth * cloth)
+    mem = _FIXED + _per_point(kind) * points + _PER_PARTICLE * area / (cloth * cloth)
     if raster:
         mem += _PER_CELL[kind] * area / (raster * raster)
     return float(mem)
