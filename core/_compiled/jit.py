@@ -28,6 +28,19 @@ def _disabled() -> bool:
     return os.environ.get("GROVE_NO_JIT", "").strip() not in ("", "0")
 
 
+def expected() -> bool:
+    """Whether large jobs will run the compiled kernels: numba is installed and not
+    disabled (without importing numba; a numba that then fails to load gives False
+    from :func:`kernels` only)."""
+    if _disabled():
+        return False
+    if "installed" not in _STATE:
+        import importlib.util
+
+        _STATE["installed"] = importlib.util.find_spec("numba") is not None
+    return _STATE["installed"]
+
+
 def kernels(work=None):
     """The compiled kernels module, or None (numba missing, broken or disabled).
 

@@ -238,19 +238,22 @@ def voxel_filter(xyz: np.ndarray, voxel_size: float, progress=None, is_cancelled
     if len(xyz) == 0:
         return np.zeros(0, dtype=np.int64)
     mon.check()
+    kern = kernels(len(xyz)) if len(xyz) < 2 ** 31 - 1 else None   # voxel numbers are int32
+    if kern is not None:
+        xyz = np.ascontiguousarray(xyz)         # once, for both kernels
     k = voxel_indices(xyz, s, origin)
     mon.step(0.2)
-    kern = kernels(len(xyz)) if len(xyz) < 2 ** 31 - 1 else None   # voxel numbers are int32
+    span = None
     if kern is not None:
         kmin = k.min(axis=0)
         span = _spans(kmin, k.max(axis=0))
-    if kern is not None and span is not None:
+    if span is not None:
         # compiled: the same points as the numpy code below (see grove.core._compiled.voxel)
         members, starts = kern.voxel_groups(k, kmin, span[1], span[2])
         del k
         mon.step(0.6)
         keep = np.zeros(len(xyz), dtype=bool)
-        kern.voxel_nearest(np.ascontiguousarray(xyz), members, starts, _tie_tolerance(s), keep)
+        kern.voxel_nearest(xyz, members, starts, _tie_tolerance(s), keep)
         mon.report(1.0)
         return np.flatnonzero(keep).astype(np.int64, copy=False)
     order, starts, group = _group(k)

@@ -240,8 +240,10 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
 
     laspy = _laspy()
     x0, y0, x1, y1 = (float(v) for v in box)
-    header = None
-    dtype = None
+    if not files:
+        return None
+    header = copy.deepcopy(header_of(files[0].path))     # the cloud's header, read once
+    dtype = header.point_format.dtype()
     parts = []
     plans = {}
     for f in files:
@@ -253,17 +255,14 @@ def read_box(files: Sequence[CatalogFile], box, fields: str = ALL,
             raise _damaged(f.path, exc) from exc
     kern = kernels(sum(f.point_count for f in files))
     buf, used = None, 0
-    if kern is not None and files and all(p is not None for p in plans.values()):
+    if kern is not None and all(p is not None for p in plans.values()):
         # compiled: the records in the box are copied once, as bytes, into one buffer as
         # large as the runs decoded (its untouched pages cost nothing on Linux and macOS; a
         # system that commits reserved memory counts it whole); numpy copies packed records
         # field by field and would copy them again to concatenate
-        width = header_of(files[0].path).point_format.dtype().itemsize
-        buf = np.empty((sum(c for p in plans.values() for _s, c in p), width), dtype=np.uint8)
+        buf = np.empty((sum(c for p in plans.values() for _s, c in p), dtype.itemsize),
+                       dtype=np.uint8)
     for f in files:
-        if header is None:
-            header = copy.deepcopy(header_of(f.path))
-            dtype = header.point_format.dtype()
         same = None
         try:
             for rec in _records(laspy, f, (x0, y0, x1, y1), fields, plans[f.path]):

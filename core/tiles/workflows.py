@@ -55,14 +55,10 @@ _PER_POINT_NUMPY = {"ground": 160, "orchard": 150, "palm": 200}
 
 
 def _per_point(kind: str) -> float:
-    """Bytes per point of ``kind``, by whether the compiled kernels can run (without
-    importing numba)."""
-    import importlib.util
+    """Bytes per point of ``kind``, by whether the compiled kernels will run."""
+    from .._compiled import jit
 
-    from .._compiled.jit import _disabled
-
-    compiled = not _disabled() and importlib.util.find_spec("numba") is not None
-    return (_PER_POINT if compiled else _PER_POINT_NUMPY)[kind]
+    return (_PER_POINT if jit.expected() else _PER_POINT_NUMPY)[kind]
 _PER_CELL = {"ground": 0, "orchard": 28, "palm": 90}
 _PER_PARTICLE = 448
 _FIXED = 256 * 1024 ** 2
